@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.16)
+project(vereshchagin VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Header-only Popov-Vereshchagin hybrid dynamics with compile-time coupling-matrix policies")
+
+# Tests, benchmarks, the CLI and URDF support are ON by default only when this is the top-level project,
+# so a parent project that adds us with add_subdirectory gets just the header-only target.
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
+  set(VERESHCHAGIN_TOP_LEVEL ON)
+else()
+  set(VERESHCHAGIN_TOP_LEVEL OFF)
+endif()
+option(VERESHCHAGIN_BUILD_TESTS "Build the GoogleTest suite" ${VERESHCHAGIN_TOP_LEVEL})
+option(VERESHCHAGIN_BUILD_BENCHMARKS "Build the Google Benchmark suite" OFF)
+option(VERESHCHAGIN_BUILD_CLI "Build the vereshchagin command-line program" ${VERESHCHAGIN_TOP_LEVEL})
+option(VERESHCHAGIN_WITH_URDF "Build the URDF loader (vereshchagin::urdf, needs urdfdom)" ${VERESHCHAGIN_TOP_LEVEL})
+option(VERESHCHAGIN_WARNINGS_AS_ERRORS "Treat compiler warnings in our own targets as errors" OFF)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+include(cmake/vereshchaginWarnings.cmake)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+add_library(vereshchagin INTERFACE)
+add_library(vereshchagin::vereshchagin ALIAS vereshchagin)
+target_include_directories(vereshchagin INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(vereshchagin INTERFACE cxx_std_17)
+target_link_libraries(vereshchagin INTERFACE Eigen3::Eigen)
+
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS vereshchagin EXPORT vereshchaginTargets)
+set(VERESHCHAGIN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/vereshchagin)
+install(EXPORT vereshchaginTargets NAMESPACE vereshchagin:: DESTINATION ${VERESHCHAGIN_CMAKE_DIR})
+
+if(VERESHCHAGIN_WITH_URDF OR VERESHCHAGIN_BUILD_CLI)
+  add_subdirectory(src)
+endif()
+
+configure_package_config_file(cmake/vereshchaginConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/vereshchaginConfig.cmake
+  INSTALL_DESTINATION ${VERESHCHAGIN_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/vereshchaginConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/vereshchaginConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/vereshchaginConfigVersion.cmake
+        DESTINATION ${VERESHCHAGIN_CMAKE_DIR})
+
+if(VERESHCHAGIN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(VERESHCHAGIN_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,27 @@
+#pragma once
+// Fixed-size Eigen aliases used throughout vereshchagin (in our namespace, never in Eigen's).
+
+#include <Eigen/Core>
+
+namespace vereshchagin {
+
+template <typename Scalar> using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
+template <typename Scalar> using Vector6 = Eigen::Matrix<Scalar, 6, 1>;
+template <typename Scalar> using Matrix3 = Eigen::Matrix<Scalar, 3, 3>;
+template <typename Scalar> using Matrix6 = Eigen::Matrix<Scalar, 6, 6>;
+template <typename Scalar> using VectorX = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+template <typename Scalar> using MatrixX = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+/// A 6×m matrix whose columns are spatial vectors ([linear; angular] rows).
+template <typename Scalar> using Matrix6X = Eigen::Matrix<Scalar, 6, Eigen::Dynamic>;
+
+/// The skew-symmetric matrix [v]× with [v]× u = v × u.
+template <typename Scalar>
+Matrix3<Scalar> skew(const Vector3<Scalar>& v) {
+  Matrix3<Scalar> m;
+  m << Scalar(0), -v.z(), v.y(),
+       v.z(), Scalar(0), -v.x(),
+       -v.y(), v.x(), Scalar(0);
+  return m;
+}
+
+}  // namespace vereshchagin
