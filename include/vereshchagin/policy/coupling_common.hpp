@@ -1,0 +1,157 @@
+#pragma once
+// What every coupling-matrix policy shares: the stream it is fed, unit scaling, the two relative
+// thresholds, and the projected solve used once directions are lost.
+//
+// The coupling matrix L = Σ_i w_i w_iᵀ / D_i (m×m, positive semi-definite) arrives one rank-one term
+// per joint during the solver's inward sweep. L mixes units (force rows against moment rows), so every
+// rank decision is made on the unit-scaled L̃ = S⁻¹ L S⁻¹ with S = √diag(L), where eigenvalues λ̃ are
+// compared with the largest one:
+//   λ̃ ≤ lost · λ̃_max           the direction is lost: dropped, never enforced;
+//   λ̃ < near_singular · λ̃_max  the direction is kept but the task is reported near singular.
+// Solves are Euclidean in the rows as written: ν = (P L P)⁺ r with P the projector off the lost
+// directions, which is L⁺ r when L is exactly singular (the minimum-norm least-squares answer).
+
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+#include "vereshchagin/spatial/types.hpp"
+
+namespace vereshchagin {
+
+/// Relative thresholds on the eigenvalues of the unit-scaled coupling matrix (see coupling_common.hpp).
+template <typename Scalar>
+struct CouplingThresholds {
+  Scalar lost = Scalar(1e-11);
+  Scalar near_singular = Scalar(1e-6);
+};
+
+enum class CouplingStatus {
+  FullRank,      ///< every constraint direction is enforced and well conditioned
+  NearSingular,  ///< every direction is enforced, but some only just (see near_singular)
+  Singular,      ///< some directions are lost: they are dropped, and `unmet` says by how much
+};
+
+inline const char* couplingStatusName(CouplingStatus s) {
+  switch (s) {
+    case CouplingStatus::FullRank: return "full_rank";
+    case CouplingStatus::NearSingular: return "near_singular";
+    case CouplingStatus::Singular: return "singular";
+  }
+  return "?";
+}
+
+namespace detail {
+
+/// State and helpers shared by the policies. All storage is sized in resize(m); nothing below
+/// allocates afterwards as long as m stays the same.
+template <typename Scalar>
+class CouplingCommon {
+ public:
+  void setThresholds(const CouplingThresholds<Scalar>& t) { thresholds_ = t; }
+  const CouplingThresholds<Scalar>& thresholds() const { return thresholds_; }
+  int size() const { return m_; }
+  int rank() const { return rank_; }
+  CouplingStatus status() const { return status_; }
+  /// The diagonal scaling S (S⁻¹ L S⁻¹ is what ranks are decided on).
+  const VectorX<Scalar>& scaling() const { return scale_; }
+  /// Orthonormal basis of the lost directions in constraint space (m × (m − rank)).
+  Eigen::Block<const MatrixX<Scalar>> lostDirections() const { return null_.leftCols(m_ - rank_); }
+
+ protected:
+  void resizeCommon(int m) {
+    m_ = m;
+    diag_.setZero(m);
+    scale_.setOnes(m);
+    null_.setZero(m, m);
+    dense_.setZero(m, m);
+    projected_.setZero(m, m);
+    ldlt_ = Eigen::LDLT<MatrixX<Scalar>>(m);
+    rhs_.setZero(m);
+    col_.setZero(m);
+    rank_ = m;
+  }
+  void resetCommon() {
+    diag_.setZero();
+    rank_ = m_;
+    status_ = CouplingStatus::FullRank;
+  }
+  /// diag(L) += w² / d on the support [begin, begin + count).
+  template <typename W>
+  void addToDiagonal(const Eigen::MatrixBase<W>& w, const Scalar& d, int begin, int count) {
+    diag_.segment(begin, count) += w.segment(begin, count).cwiseAbs2() / d;
+  }
+  /// S = √diag(L); rows whose diagonal is zero or at rounding level (≤ 1e-24 of the largest) are not
+  /// amplified: they get the largest S, so they stay at the bottom of the spectrum.
+  void computeScaling() {
+    using std::sqrt;
+    const Scalar max_diag = m_ > 0 ? diag_.maxCoeff() : Scalar(0);
+    const Scalar floor_scale = max_diag > Scalar(0) ? sqrt(max_diag) : Scalar(1);
+    for (int j = 0; j < m_; ++j) scale_[j] = diag_[j] > Scalar(1e-24) * max_diag ? sqrt(diag_[j]) : floor_scale;
+  }
+  /// Rank and status from scaled eigenvalue estimates (any order), largest = `largest`.
+  template <typename V>
+  void classify(const Eigen::MatrixBase<V>& lambda) {
+    const Scalar largest = m_ > 0 ? lambda.maxCoeff() : Scalar(0);
+    rank_ = 0;
+    bool near = false;
+    for (int k = 0; k < m_; ++k) {
+      if (largest > Scalar(0) && lambda[k] > thresholds_.lost * largest) {
+        ++rank_;
+        if (lambda[k] < thresholds_.near_singular * largest) near = true;
+      }
+    }
+    status_ = rank_ < m_ ? CouplingStatus::Singular : (near ? CouplingStatus::NearSingular : CouplingStatus::FullRank);
+  }
+  /// Orthonormalises the first k columns of null_ in place (modified Gram–Schmidt, twice for accuracy).
+  void orthonormalizeLost(int k) {
+    for (int pass = 0; pass < 2; ++pass) {
+      for (int j = 0; j < k; ++j) {
+        for (int i = 0; i < j; ++i) null_.col(j) -= null_.col(i).dot(null_.col(j)) * null_.col(i);
+        const Scalar n = null_.col(j).norm();
+        if (n > Scalar(0)) null_.col(j) /= n;
+      }
+    }
+  }
+  /// ν = (P L P)⁺ r, P = 1 − N Nᵀ with N = lostDirections(); needs dense_ = L. Solved as
+  /// (P L P + c N Nᵀ) ν = P r, which is positive definite when the lost set is complete; c = max diag L.
+  template <typename R, typename Nu>
+  void projectedSolve(const Eigen::MatrixBase<R>& r, Eigen::MatrixBase<Nu>& nu) {
+    const int k = m_ - rank_;
+    const auto n = null_.leftCols(k);
+    const Scalar c = diag_.maxCoeff() > Scalar(0) ? diag_.maxCoeff() : Scalar(1);
+    // projected_ = P L P + c N Nᵀ, built without temporaries: L − N(NᵀL) − (LN)Nᵀ + N(NᵀLN)Nᵀ + c NNᵀ.
+    projected_ = dense_;
+    rhs_.head(k).noalias() = n.transpose() * r;  // reuse rhs_ as scratch of size ≥ k
+    for (int a = 0; a < k; ++a) {
+      // L N_a
+      col_.noalias() = dense_ * n.col(a);
+      const Scalar nln = n.col(a).dot(col_);
+      projected_.noalias() -= col_ * n.col(a).transpose();
+      projected_.noalias() -= n.col(a) * col_.transpose();
+      projected_.noalias() += (nln + c) * (n.col(a) * n.col(a).transpose());
+      for (int b = 0; b < a; ++b) {
+        const Scalar nlm = n.col(b).dot(col_);
+        projected_.noalias() += nlm * (n.col(a) * n.col(b).transpose() + n.col(b) * n.col(a).transpose());
+      }
+    }
+    ldlt_.compute(projected_);
+    col_ = r;
+    for (int a = 0; a < k; ++a) col_ -= rhs_[a] * n.col(a);
+    nu = ldlt_.solve(col_);
+    for (int a = 0; a < k; ++a) nu -= n.col(a).dot(nu) * n.col(a);
+  }
+
+  CouplingThresholds<Scalar> thresholds_;
+  int m_ = 0;
+  int rank_ = 0;
+  CouplingStatus status_ = CouplingStatus::FullRank;
+  VectorX<Scalar> diag_, scale_, rhs_, col_;
+  MatrixX<Scalar> null_, dense_, projected_;
+  Eigen::LDLT<MatrixX<Scalar>> ldlt_;
+};
+
+}  // namespace detail
+}  // namespace vereshchagin

@@ -1,0 +1,339 @@
+#pragma once
+// The Popov–Vereshchagin hybrid-dynamics solver (acceleration-constrained hybrid dynamics) in O(n):
+// given q, q̇, feed-forward τ, gravity, external wrenches and acceleration constraints Aᵀ a = b on any
+// links, it returns q̈, the minimum-norm constraint forces ν, the torques that realise q̈, the constraint
+// wrenches and every link's acceleration. How the m×m coupling matrix L is factored is the compile-time
+// Policy (Svd, LdltRankOne, Rrqr). See docs/solver.md for the algorithm and its conventions.
+//
+// Sweeps (body coordinates; a_0 = −g is the fictitious base acceleration that realises gravity):
+//   outward  X_i(q), v_i, c_i = v_i × S_i q̇_i, I^A_i = I_i, p^A_i = v_i ×* I_i v_i − f_ext_i
+//   inward   D_i = d_i + S_iᵀ I^A_i S_i, u_i = τ_i − S_iᵀ p^A_i, w_i = A_iᵀ S_i, L += w_i w_iᵀ / D_i,
+//            A^a_i = A_i − I^A_i S_i w_iᵀ / D_i (unit constraint forces seen through joint i),
+//            parent gets X*(I^A_i − U Uᵀ/D), X*(p^A_i + I^a c_i + U u_i/D), X* A^a_i and the
+//            acceleration energy e_i + A^aᵀ c_i + w_i u_i / D_i
+//   base     L ν = A_0ᵀ a_0 + e_0 − b'   (b' = b plus the gravity and classical corrections)
+//   outward  q̈_i = (u_i − U_iᵀ a'_i − w_iᵀ ν) / D_i with a'_i = X a_λ + c_i, a_i = a'_i + S_i q̈_i.
+// Constraint columns are ordered by body internally, so every subtree owns a contiguous column range
+// and a joint touches only the constraints below it.
+
+#include <algorithm>
+#include <vector>
+
+#include "vereshchagin/algorithms/external_wrench.hpp"
+#include "vereshchagin/algorithms/kinematics.hpp"
+#include "vereshchagin/policy/policy_contract.hpp"
+#include "vereshchagin/solver/acceleration_constraint.hpp"
+
+namespace vereshchagin {
+
+enum class SolveStatus {
+  Success,       ///< solved (a singular task is still solved: see status() of the policy)
+  InvalidInput,  ///< wrong sizes, unknown links, non-finite numbers: nothing was computed
+};
+
+template <typename ScalarT, typename Policy>
+class HybridDynamics {
+  static_assert(detail::IsCouplingPolicy<Policy>::value,
+                "HybridDynamics: the Policy does not meet the coupling-policy contract "
+                "(see vereshchagin/policy/policy_contract.hpp: resize, reset, addRankOne, finish, solve, "
+                "rank, status, lostDirections, reconstruct).");
+  static_assert(std::is_same<typename Policy::Scalar, ScalarT>::value,
+                "HybridDynamics: the Policy's Scalar must be the solver's Scalar, e.g. "
+                "HybridDynamics<double, Svd<double>>.");
+
+ public:
+  using Scalar = ScalarT;
+
+  /// Allocates everything for `model` (copied: the solver never refers to the caller's model) and
+  /// exactly `constraint_rows` constraint rows in total. Throws ModelError for a negative count.
+  HybridDynamics(const Model<Scalar>& model, int constraint_rows)
+      : model_(model), ws_(model_), m_(constraint_rows) {
+    if (constraint_rows < 0) throw ModelError("HybridDynamics: negative constraint count");
+    const int n = model_.dof();
+    subtree_end_.assign(n, 0);
+    for (int i = n - 1; i >= 0; --i) {
+      subtree_end_[i] = std::max(subtree_end_[i], i + 1);
+      if (model_.parent(i) != kRootBody) subtree_end_[model_.parent(i)] = std::max(subtree_end_[model_.parent(i)], subtree_end_[i]);
+    }
+    unit_forces_.assign(n, Matrix6X<Scalar>::Zero(6, m_));
+    base_unit_forces_.setZero(6, m_);
+    energy_.assign(n, VectorX<Scalar>::Zero(m_));
+    base_energy_.setZero(m_);
+    w_.setZero(m_, n);
+    w_scratch_.setZero(m_);
+    col_begin_.assign(n, 0);
+    col_end_.assign(n, 0);
+    columns_body_.setZero(6, m_);
+    column_body_.assign(m_, kRootBody);
+    column_user_.assign(m_, 0);
+    set_of_column_.assign(m_, 0);
+    set_order_.reserve(m_);
+    set_offset_.reserve(m_ + 1);
+    rhs_.setZero(m_);
+    b_spatial_.setZero(m_);
+    nu_internal_.setZero(m_);
+    nu_.setZero(m_);
+    unmet_.setZero(m_);
+    qdd_.setZero(n);
+    tau_constraint_.setZero(n);
+    body_constraint_force_.assign(n, Force<Scalar>());
+    acc_.assign(n, Motion<Scalar>());
+    if (m_ > 0) policy_.resize(m_);
+  }
+
+  /// Solves one instant. Allocates nothing and never throws; returns InvalidInput (and computes
+  /// nothing) if sizes, link indices or numbers are wrong.
+  SolveStatus compute(const ConstVectorRef<Scalar>& q, const ConstVectorRef<Scalar>& qd,
+                      const ConstVectorRef<Scalar>& tau, const Vector3<Scalar>& gravity,
+                      const LinkWrenches<Scalar>& wrenches, const AccelerationConstraints<Scalar>& constraints) noexcept {
+    if (!validate(q, qd, tau, gravity, wrenches, constraints)) return status_ = SolveStatus::InvalidInput;
+    const int n = model_.dof();
+    const Motion<Scalar> a_base(-gravity, Vector3<Scalar>::Zero());
+    forwardKinematics(model_, ws_, q, qd);
+    gatherExternalWrenches(model_, ws_, wrenches);
+    layoutColumns(constraints);
+    loadConstraints(constraints, a_base);
+
+    // Outward: rigid-body inertias and bias forces.
+    for (int i = 0; i < n; ++i) {
+      const RigidBodyInertia<Scalar>& inertia = model_.bodyInertia(i);
+      ws_.inertia_articulated[i] = ArticulatedBodyInertia<Scalar>(inertia);
+      ws_.bias_articulated[i] = crossDual(ws_.v[i], inertia * ws_.v[i]) - ws_.f_ext[i];
+    }
+    // Inward: articulated inertias, unit constraint forces, coupling matrix and acceleration energy.
+    if (m_ > 0) policy_.reset();
+    for (int i = n - 1; i >= 0; --i) inwardStep(i, tau);
+    // Base: L ν = A_0ᵀ a_0 + e_0 − b'.
+    if (m_ > 0) {  // with no constraints this is exactly ABA
+      policy_.finish();
+      for (int c = 0; c < m_; ++c)
+        rhs_[c] = dot(a_base, Force<Scalar>::fromVector(base_unit_forces_.col(c))) + base_energy_[c] - b_spatial_[c];
+      policy_.solve(rhs_, nu_internal_);
+    }
+    // Outward: joint and link accelerations.
+    for (int i = 0; i < n; ++i) {
+      const int p = model_.parent(i);
+      const Motion<Scalar> a_in = ws_.x_parent[i].applyInverse(p == kRootBody ? a_base : acc_[p]) + ws_.c[i];
+      const int cb = col_begin_[i], cc = col_end_[i] - col_begin_[i];
+      const Scalar constraint_term = cc > 0 ? Scalar(w_.col(i).segment(cb, cc).dot(nu_internal_.segment(cb, cc))) : Scalar(0);
+      qdd_[i] = (ws_.u[i] - dot(a_in, ws_.u_force[i]) - constraint_term) / ws_.d[i];
+      acc_[i] = a_in + model_.motionSubspace(i) * qdd_[i];
+    }
+    for (int i = 0; i < n; ++i) acc_[i] -= ws_.x_base[i].applyInverse(a_base);  // true accelerations
+    finishOutputs(constraints);
+    return status_ = SolveStatus::Success;
+  }
+
+  SolveStatus info() const { return status_; }
+  int constraintRows() const { return m_; }
+  const Model<Scalar>& model() const { return model_; }
+
+  /// q̈ (dim dof, model order).
+  const VectorX<Scalar>& jointAccelerations() const { return qdd_; }
+  /// ν, one per constraint row, sets in the order given and rows in their order (minimum norm).
+  const VectorX<Scalar>& constraintForces() const { return nu_; }
+  /// The joint torques the constraints require on top of τ: commanding τ + tauConstraint() realises
+  /// q̈ exactly (= RNEA(q, q̇, q̈, f_ext) − τ = Jᵀ F_c). Not KDL's constraint_torques.
+  const VectorX<Scalar>& tauConstraint() const { return tau_constraint_; }
+  /// directions[k] · a − b[k] per row after solving (zero where the task is feasible).
+  const VectorX<Scalar>& unmet() const { return unmet_; }
+  /// The wrench constraint set `set` exerts on its link, −A ν_k, in that set's frame.
+  Force<Scalar> constraintWrench(int set) const {
+    const int begin = set_offset_[set];
+    const int count = set_offset_[set + 1] - begin;
+    return Force<Scalar>::fromVector(Vector6<Scalar>(-(directions_.middleCols(begin, count) * nu_.segment(begin, count))));
+  }
+  /// True acceleration of any link in `frame` (gravity is not an acceleration).
+  Motion<Scalar> linkAcceleration(int link, Frame frame, AccelerationKind kind) const {
+    const int b = model_.linkBody(link);
+    if (b == kRootBody) return Motion<Scalar>();
+    const Transform<Scalar> x = frameInBody(model_, ws_, link, frame);
+    return toAccelerationKind(x.applyInverse(acc_[b]), x.applyInverse(ws_.v[b]), kind);
+  }
+  /// The kinematics of the last compute (poses, velocities).
+  const Workspace<Scalar>& workspace() const { return ws_; }
+  /// The policy after the last compute: rank(), status(), lostDirections() in INTERNAL column order
+  /// (see internalToUserColumn), and its own factors.
+  const Policy& policy() const { return policy_; }
+  Policy& policy() { return policy_; }
+  /// The user's row index of internal column c (columns are sorted by body internally).
+  int internalToUserColumn(int c) const { return column_user_[c]; }
+  /// L in the user's row order (allocates: for diagnostics and tests).
+  MatrixX<Scalar> couplingMatrix() const {
+    MatrixX<Scalar> internal(m_, m_), user(m_, m_);
+    policy_.reconstruct(internal);
+    for (int a = 0; a < m_; ++a)
+      for (int b = 0; b < m_; ++b) user(column_user_[a], column_user_[b]) = internal(a, b);
+    return user;
+  }
+  /// w_i = A_iᵀ S_i per joint (internal column order), D_i per joint: the rank-one stream the policy saw.
+  const MatrixX<Scalar>& couplingTerms() const { return w_; }
+  const VectorX<Scalar>& jointArticulatedInertias() const { return ws_.d; }
+  /// The body columns [col_begin, col_end) of the constraints in the subtree of body i (internal order).
+  int subtreeColumnBegin(int body) const { return col_begin_[body]; }
+  int subtreeColumnEnd(int body) const { return col_end_[body]; }
+
+ private:
+  bool validate(const ConstVectorRef<Scalar>& q, const ConstVectorRef<Scalar>& qd, const ConstVectorRef<Scalar>& tau,
+                const Vector3<Scalar>& gravity, const LinkWrenches<Scalar>& wrenches,
+                const AccelerationConstraints<Scalar>& constraints) const {
+    const int n = model_.dof();
+    if (q.size() != n || qd.size() != n || tau.size() != n) return false;
+    if (!q.allFinite() || !qd.allFinite() || !tau.allFinite() || !gravity.allFinite()) return false;
+    for (const auto& w : wrenches)
+      if (w.link < 0 || w.link >= model_.linkCount() || !w.wrench.toVector().allFinite()) return false;
+    if (static_cast<int>(constraints.size()) > m_ && m_ > 0) return false;
+    int m = 0;
+    for (const auto& s : constraints) {
+      if (s.link < 0 || s.link >= model_.linkCount()) return false;
+      if (s.directions.rows() != 6 || s.directions.cols() == 0 || s.acceleration_energy.size() != s.directions.cols())
+        return false;
+      if (!s.directions.allFinite() || !s.acceleration_energy.allFinite()) return false;
+      m += static_cast<int>(s.directions.cols());
+    }
+    return m == m_;
+  }
+
+  // Internal column order: sets sorted (stably) by body, so each subtree's columns are contiguous.
+  void layoutColumns(const AccelerationConstraints<Scalar>& constraints) {
+    const int sets = static_cast<int>(constraints.size());
+    set_order_.resize(sets);
+    set_offset_.resize(sets + 1);
+    int offset = 0;
+    for (int k = 0; k < sets; ++k) {
+      set_order_[k] = k;
+      set_offset_[k] = offset;
+      offset += static_cast<int>(constraints[k].directions.cols());
+    }
+    set_offset_[sets] = offset;
+    auto body_of = [&](int k) { return model_.linkBody(constraints[k].link); };
+    for (int a = 1; a < sets; ++a)  // insertion sort: stable, allocation-free, sets are few
+      for (int b = a; b > 0 && body_of(set_order_[b - 1]) > body_of(set_order_[b]); --b)
+        std::swap(set_order_[b - 1], set_order_[b]);
+    int c = 0;
+    for (int k : set_order_)
+      for (int j = 0; j < constraints[k].directions.cols(); ++j, ++c) {
+        column_body_[c] = body_of(k);
+        column_user_[c] = set_offset_[k] + j;
+        set_of_column_[c] = k;
+      }
+    // Subtree column ranges: bodies [i, subtree_end_i) own columns [col_begin_i, col_end_i).
+    const int n = model_.dof();
+    for (int i = 0; i < n; ++i) {
+      col_begin_[i] = static_cast<int>(std::lower_bound(column_body_.begin(), column_body_.end(), i) - column_body_.begin());
+      col_end_[i] = static_cast<int>(std::lower_bound(column_body_.begin(), column_body_.end(), subtree_end_[i]) - column_body_.begin());
+    }
+  }
+
+  // Constraint columns in body coordinates, and b' = b + gravity and classical corrections.
+  void loadConstraints(const AccelerationConstraints<Scalar>& constraints, const Motion<Scalar>& a_base) {
+    const int n = model_.dof();
+    for (int i = 0; i < n; ++i) {
+      unit_forces_[i].middleCols(col_begin_[i], col_end_[i] - col_begin_[i]).setZero();
+      energy_[i].segment(col_begin_[i], col_end_[i] - col_begin_[i]).setZero();
+    }
+    base_unit_forces_.setZero();
+    base_energy_.setZero();
+    for (int c = 0; c < m_; ++c) {
+      const auto& set = constraints[set_of_column_[c]];
+      const int row = column_user_[c] - set_offset_[set_of_column_[c]];
+      directions_.col(column_user_[c]) = set.directions.col(row);
+      const Transform<Scalar> x = frameInBody(model_, ws_, set.link, set.frame);
+      const Force<Scalar> a_f = Force<Scalar>::fromVector(set.directions.col(row));
+      const Force<Scalar> a_body = x * a_f;
+      Scalar b = set.acceleration_energy[row];
+      const int body = column_body_[c];
+      if (set.kind == AccelerationKind::Classical && body != kRootBody) {
+        const Motion<Scalar> v = x.applyInverse(ws_.v[body]);
+        b -= a_f.linear().dot(v.angular().cross(v.linear()));
+      }
+      columns_body_.col(c) = a_body.toVector();
+      if (body == kRootBody) {  // rigid with the base: Aᵀ a = 0 always; L has a zero row here
+        base_unit_forces_.col(c) = a_body.toVector();
+        b += dot(a_base, a_body);  // cancels the base term, leaving r = −b
+      } else {
+        unit_forces_[body].col(c) = a_body.toVector();
+        b += dot(ws_.x_base[body].applyInverse(a_base), a_body);
+      }
+      b_spatial_[c] = b;
+    }
+  }
+
+  void inwardStep(int i, const ConstVectorRef<Scalar>& tau) {
+    const Motion<Scalar>& s = model_.motionSubspace(i);
+    ws_.u_force[i] = ws_.inertia_articulated[i] * s;
+    ws_.d[i] = dot(s, ws_.u_force[i]) + model_.rotorInertia(i);
+    ws_.u[i] = tau[i] - dot(s, ws_.bias_articulated[i]);
+    const Scalar d = ws_.d[i];
+    const int cb = col_begin_[i], cc = col_end_[i] - col_begin_[i];
+    auto a_i = unit_forces_[i].middleCols(cb, cc);
+    for (int c = cb; c < cb + cc; ++c) w_(c, i) = dot(s, Force<Scalar>::fromVector(unit_forces_[i].col(c)));
+    if (cc > 0) {
+      w_scratch_.segment(cb, cc) = w_.col(i).segment(cb, cc);
+      policy_.addRankOne(w_scratch_, d, cb, cc);
+    }
+    const int p = model_.parent(i);
+    const Vector6<Scalar> u_vec = ws_.u_force[i].toVector();
+    // A^a = A − U wᵀ / D, and the energy the subtree's constraints see through this joint.
+    if (cc > 0) {
+      a_i.noalias() -= u_vec * (w_.col(i).segment(cb, cc).transpose() / d);
+      for (int c = cb; c < cb + cc; ++c)
+        energy_[i][c] += dot(ws_.c[i], Force<Scalar>::fromVector(a_i.col(c - cb))) + w_(c, i) * ws_.u[i] / d;
+    }
+    ArticulatedBodyInertia<Scalar> ia(Matrix6<Scalar>(ws_.inertia_articulated[i].matrix() - u_vec * u_vec.transpose() / d));
+    const Force<Scalar> pa = ws_.bias_articulated[i] + ia * ws_.c[i] + ws_.u_force[i] * (ws_.u[i] / d);
+    const Transform<Scalar>& x = ws_.x_parent[i];
+    Matrix6X<Scalar>& a_parent = p == kRootBody ? base_unit_forces_ : unit_forces_[p];
+    VectorX<Scalar>& e_parent = p == kRootBody ? base_energy_ : energy_[p];
+    for (int c = cb; c < cb + cc; ++c) {
+      a_parent.col(c) += (x * Force<Scalar>::fromVector(a_i.col(c - cb))).toVector();
+      e_parent[c] += energy_[i][c];
+    }
+    if (p == kRootBody) return;
+    ws_.inertia_articulated[p] += ia.transformed(x);
+    ws_.bias_articulated[p] += x * pa;
+  }
+
+  void finishOutputs(const AccelerationConstraints<Scalar>& constraints) {
+    const int n = model_.dof();
+    for (int c = 0; c < m_; ++c) nu_[column_user_[c]] = nu_internal_[c];
+    // Constraint torques: the wrenches −A ν on the bodies, accumulated inward and projected on S.
+    for (int i = 0; i < n; ++i) body_constraint_force_[i] = Force<Scalar>();
+    for (int c = 0; c < m_; ++c)
+      if (column_body_[c] != kRootBody)
+        body_constraint_force_[column_body_[c]] -= Force<Scalar>::fromVector(columns_body_.col(c)) * nu_internal_[c];
+    for (int i = n - 1; i >= 0; --i) {
+      tau_constraint_[i] = dot(model_.motionSubspace(i), body_constraint_force_[i]);
+      const int p = model_.parent(i);
+      if (p != kRootBody) body_constraint_force_[p] += ws_.x_parent[i] * body_constraint_force_[i];
+    }
+    // Residuals of the rows as written.
+    for (int c = 0; c < m_; ++c) {
+      const auto& set = constraints[set_of_column_[c]];
+      const int row = column_user_[c] - set_offset_[set_of_column_[c]];
+      const Motion<Scalar> a = linkAcceleration(set.link, set.frame, set.kind);
+      unmet_[column_user_[c]] = dot(a, Force<Scalar>::fromVector(set.directions.col(row))) - set.acceleration_energy[row];
+    }
+  }
+
+  Model<Scalar> model_;
+  Workspace<Scalar> ws_;
+  int m_;
+  Policy policy_;
+  SolveStatus status_ = SolveStatus::Success;
+  std::vector<int> subtree_end_, col_begin_, col_end_;
+  std::vector<Matrix6X<Scalar>> unit_forces_;   // A_i per body (6 × m, only its subtree's columns used)
+  Matrix6X<Scalar> base_unit_forces_;           // A_0 in root coordinates
+  std::vector<VectorX<Scalar>> energy_;         // acceleration energy e_i per body
+  VectorX<Scalar> base_energy_;
+  MatrixX<Scalar> w_;                           // w_i per joint (m × n)
+  VectorX<Scalar> w_scratch_;
+  Matrix6X<Scalar> columns_body_;               // each constraint column in its body's coordinates
+  Matrix6X<Scalar> directions_ = Matrix6X<Scalar>::Zero(6, m_);  // as given, user order
+  std::vector<int> column_body_, column_user_, set_of_column_, set_order_, set_offset_;
+  VectorX<Scalar> rhs_, b_spatial_, nu_internal_, nu_, unmet_, qdd_, tau_constraint_;
+  std::vector<Force<Scalar>> body_constraint_force_;
+  std::vector<Motion<Scalar>> acc_;
+};
+
+}  // namespace vereshchagin
