@@ -1,0 +1,249 @@
+#pragma once
+// Builds and validates a Model from links and joints, programmatically or from a parser.
+// Every check names the offending link or joint; the model that comes out is immutable.
+
+#include <cmath>
+#include <functional>
+#include <set>
+#include <sstream>
+
+#include "vereshchagin/model/model.hpp"
+
+namespace vereshchagin {
+
+struct BuildOptions {
+  /// Reject links whose inertia is not a physical rigid body (positive mass, positive-definite
+  /// rotational inertia obeying the triangle inequality). Set false only to load models known to be
+  /// non-physical, e.g. KDL's KUKA LWR with negative inertias for cross-checks; finiteness is still
+  /// checked, and a non-physical model may have an indefinite mass matrix.
+  bool require_physical_inertia = true;
+};
+
+template <typename Scalar>
+class ModelBuilder {
+ public:
+  /// Adds a link; the zero inertia (default) makes a massless frame.
+  ModelBuilder& addLink(const std::string& name, const RigidBodyInertia<Scalar>& inertia = RigidBodyInertia<Scalar>()) {
+    links_.push_back(LinkDescription<Scalar>{name, inertia});
+    return *this;
+  }
+  ModelBuilder& addLink(const LinkDescription<Scalar>& link) {
+    links_.push_back(link);
+    return *this;
+  }
+  ModelBuilder& addJoint(const JointDescription<Scalar>& joint) {
+    joints_.push_back(joint);
+    return *this;
+  }
+  /// Adds a joint from parent to child; `origin` is the child frame's pose in the parent frame at q = 0.
+  ModelBuilder& addJoint(const std::string& name, JointType type, const std::string& parent, const std::string& child,
+                         const Transform<Scalar>& origin, const Vector3<Scalar>& axis = Vector3<Scalar>::UnitZ(),
+                         const Scalar& rotor_inertia = Scalar(0)) {
+    JointDescription<Scalar> j;
+    j.name = name;
+    j.type = type;
+    j.parent = parent;
+    j.child = child;
+    j.origin = origin;
+    j.axis = axis;
+    j.rotor_inertia = rotor_inertia;
+    return addJoint(j);
+  }
+  /// Sets the rotor inertia of a previously added joint.
+  ModelBuilder& setRotorInertia(const std::string& joint_name, const Scalar& d) {
+    for (auto& j : joints_)
+      if (j.name == joint_name) {
+        j.rotor_inertia = d;
+        return *this;
+      }
+    throw ModelError("setRotorInertia: unknown joint '" + joint_name + "'");
+  }
+
+  /// Validates the description and builds the model; throws ModelError naming what is wrong.
+  Model<Scalar> build(const BuildOptions& options = BuildOptions()) const;
+
+ private:
+  std::vector<LinkDescription<Scalar>> links_;
+  std::vector<JointDescription<Scalar>> joints_;
+};
+
+namespace detail {
+
+template <typename Scalar>
+bool isFinite(const Transform<Scalar>& x) {
+  return x.rotation().allFinite() && x.translation().allFinite();
+}
+template <typename Scalar>
+bool isFinite(const RigidBodyInertia<Scalar>& i) {
+  using std::isfinite;
+  return isfinite(i.mass()) && i.com().allFinite() && i.inertiaAboutCom().allFinite();
+}
+
+}  // namespace detail
+
+template <typename Scalar>
+Model<Scalar> ModelBuilder<Scalar>::build(const BuildOptions& options) const {
+  using std::abs;
+  using std::isfinite;
+  if (links_.empty()) throw ModelError("the model has no links");
+
+  // Names: non-empty and unique.
+  std::map<std::string, int> link_of_name, joint_of_name;
+  for (int l = 0; l < static_cast<int>(links_.size()); ++l) {
+    if (links_[l].name.empty()) throw ModelError("a link has an empty name");
+    if (!link_of_name.emplace(links_[l].name, l).second)
+      throw ModelError("duplicate link name '" + links_[l].name + "'");
+  }
+  for (int j = 0; j < static_cast<int>(joints_.size()); ++j) {
+    if (joints_[j].name.empty()) throw ModelError("a joint has an empty name");
+    if (!joint_of_name.emplace(joints_[j].name, j).second)
+      throw ModelError("duplicate joint name '" + joints_[j].name + "'");
+  }
+
+  // Topology: every joint connects known links; every link has at most one parent joint.
+  std::vector<int> parent_joint(links_.size(), -1);
+  std::vector<std::vector<int>> child_joints(links_.size());
+  for (int j = 0; j < static_cast<int>(joints_.size()); ++j) {
+    const auto& jd = joints_[j];
+    auto p = link_of_name.find(jd.parent);
+    auto c = link_of_name.find(jd.child);
+    if (p == link_of_name.end())
+      throw ModelError("joint '" + jd.name + "': parent link '" + jd.parent + "' does not exist");
+    if (c == link_of_name.end())
+      throw ModelError("joint '" + jd.name + "': child link '" + jd.child + "' does not exist");
+    if (p->second == c->second) throw ModelError("joint '" + jd.name + "' connects link '" + jd.parent + "' to itself");
+    if (parent_joint[c->second] >= 0)
+      throw ModelError("link '" + jd.child + "' has two parent joints, '" + joints_[parent_joint[c->second]].name +
+                       "' and '" + jd.name + "'");
+    parent_joint[c->second] = j;
+    child_joints[p->second].push_back(j);
+  }
+  std::vector<int> roots;
+  for (int l = 0; l < static_cast<int>(links_.size()); ++l)
+    if (parent_joint[l] < 0) roots.push_back(l);
+  if (roots.empty()) {
+    // Every link has a parent: walking up from any link must revisit one; name the joints of that loop.
+    std::vector<bool> seen(links_.size(), false);
+    int l = 0;
+    while (!seen[l]) {
+      seen[l] = true;
+      l = link_of_name.at(joints_[parent_joint[l]].parent);
+    }
+    std::string names;
+    const int start = l;
+    do {
+      names += (names.empty() ? "'" : ", '") + joints_[parent_joint[l]].name + "'";
+      l = link_of_name.at(joints_[parent_joint[l]].parent);
+    } while (l != start);
+    throw ModelError("the joints form a cycle (" + names + "): no link is without a parent");
+  }
+  if (roots.size() > 1) {
+    std::string names;
+    for (int r : roots) names += (names.empty() ? "'" : ", '") + links_[r].name + "'";
+    throw ModelError("the model has " + std::to_string(roots.size()) + " root links (" + names +
+                     "); exactly one link may lack a parent joint");
+  }
+
+  // Values: finite, unit-able axes, proper rotations, inertias.
+  for (const auto& jd : joints_) {
+    if (!detail::isFinite(jd.origin)) throw ModelError("joint '" + jd.name + "': origin is not finite");
+    const Matrix3<Scalar> rtr = jd.origin.rotation().transpose() * jd.origin.rotation();
+    if (!((rtr - Matrix3<Scalar>::Identity()).cwiseAbs().maxCoeff() < Scalar(1e-6)) ||
+        !(jd.origin.rotation().determinant() > Scalar(0)))
+      throw ModelError("joint '" + jd.name + "': origin rotation is not a proper rotation matrix");
+    if (!isfinite(jd.rotor_inertia) || jd.rotor_inertia < Scalar(0))
+      throw ModelError("joint '" + jd.name + "': rotor inertia must be finite and non-negative");
+    if (isMovable(jd.type)) {
+      if (!jd.axis.allFinite()) throw ModelError("joint '" + jd.name + "': axis is not finite");
+      if (!(jd.axis.norm() > Scalar(1e-12))) throw ModelError("joint '" + jd.name + "': axis is zero");
+    }
+  }
+  for (const auto& ld : links_) {
+    if (!detail::isFinite(ld.inertia)) throw ModelError("link '" + ld.name + "': inertia is not finite");
+    if (options.require_physical_inertia && !isMassless(ld.inertia)) {
+      if (const char* why = ld.inertia.whyNotPhysicallyValid())
+        throw ModelError("link '" + ld.name + "': inertia is not physical (" + why +
+                         "); BuildOptions::require_physical_inertia = false accepts it");
+    }
+  }
+
+  // Model order: depth-first pre-order from the root, children in the order their joints were added.
+  Model<Scalar> m;
+  std::vector<int> new_link_of_old(links_.size(), -1);
+  std::vector<int> order;  // old link indices in model order
+  std::function<void(int)> visit = [&](int l) {
+    new_link_of_old[l] = static_cast<int>(order.size());
+    order.push_back(l);
+    for (int j : child_joints[l]) visit(link_of_name.at(joints_[j].child));
+  };
+  visit(roots[0]);
+  if (order.size() != links_.size()) {
+    for (int l = 0; l < static_cast<int>(links_.size()); ++l)
+      if (new_link_of_old[l] < 0)
+        throw ModelError("link '" + links_[l].name + "' is not connected to the root link '" + links_[roots[0]].name +
+                         "' (the joints above it form a cycle)");
+  }
+
+  const int n_links = static_cast<int>(order.size());
+  m.link_body_.assign(n_links, kRootBody);
+  m.link_parent_.assign(n_links, -1);
+  m.link_parent_joint_.assign(n_links, -1);
+  m.child_count_.assign(n_links, 0);
+  m.link_placement_.assign(n_links, Transform<Scalar>());
+  for (int nl = 0; nl < n_links; ++nl) {
+    const int l = order[nl];
+    m.links_.push_back(links_[l]);
+    m.link_index_[links_[l].name] = nl;
+    if (parent_joint[l] < 0) continue;  // the root
+    JointDescription<Scalar> jd = joints_[parent_joint[l]];
+    if (isMovable(jd.type)) jd.axis.normalize();
+    const int nj = static_cast<int>(m.joints_.size());
+    m.joint_index_[jd.name] = nj;
+    m.link_parent_joint_[nl] = nj;
+    const int parent_link = new_link_of_old[link_of_name.at(jd.parent)];
+    m.link_parent_[nl] = parent_link;
+    ++m.child_count_[parent_link];
+    const int parent_body = m.link_body_[parent_link];
+    const Transform<Scalar> placement_in_parent_body = m.link_placement_[parent_link] * jd.origin;
+    if (isMovable(jd.type)) {
+      const int body = m.dof();
+      m.parent_.push_back(parent_body);
+      m.body_joint_.push_back(nj);
+      m.body_link_.push_back(nl);
+      m.joint_type_.push_back(jd.type);
+      m.joint_axis_.push_back(jd.axis);
+      m.motion_subspace_.push_back(jointMotionSubspace(jd.type, jd.axis));
+      m.tree_placement_.push_back(placement_in_parent_body);
+      m.body_inertia_.push_back(RigidBodyInertia<Scalar>());
+      m.rotor_inertia_.push_back(jd.rotor_inertia);
+      m.link_body_[nl] = body;
+      m.joint_body_.push_back(body);
+    } else {
+      m.link_body_[nl] = parent_body;
+      m.link_placement_[nl] = placement_in_parent_body;
+      m.joint_body_.push_back(parent_body);
+    }
+    m.joints_.push_back(jd);
+  }
+  for (int nl = 0; nl < n_links; ++nl) {
+    const int b = m.link_body_[nl];
+    if (b != kRootBody) m.body_inertia_[b] += m.links_[nl].inertia.transformed(m.link_placement_[nl]);
+  }
+
+  // A joint that moves no mass makes the mass matrix singular (D = 0 in the articulated sweep).
+  if (options.require_physical_inertia) {
+    std::vector<Scalar> subtree_mass(m.dof(), Scalar(0));
+    for (int b = m.dof() - 1; b >= 0; --b) {
+      subtree_mass[b] += m.body_inertia_[b].mass();
+      if (m.parent_[b] != kRootBody) subtree_mass[m.parent_[b]] += subtree_mass[b];
+    }
+    for (int b = 0; b < m.dof(); ++b)
+      if (!(subtree_mass[b] > Scalar(0)) && !(m.rotor_inertia_[b] > Scalar(0)))
+        throw ModelError("joint '" + m.jointName(b) +
+                         "' moves no mass (everything below it is massless and it has no rotor inertia), "
+                         "so the mass matrix would be singular");
+  }
+  return m;
+}
+
+}  // namespace vereshchagin

@@ -1,0 +1,62 @@
+#pragma once
+// New models made from an existing one: the chain between two links, the subtree below a link, or the
+// same model with other rotor inertias. The source model is never modified.
+
+#include "vereshchagin/model/model_builder.hpp"
+
+namespace vereshchagin {
+
+namespace detail {
+
+template <typename Scalar>
+Model<Scalar> buildFromLinks(const Model<Scalar>& model, const std::vector<bool>& keep_link, const BuildOptions& options) {
+  ModelBuilder<Scalar> builder;
+  for (int l = 0; l < model.linkCount(); ++l)
+    if (keep_link[l]) builder.addLink(model.linkDescriptions()[l]);
+  for (int l = 0; l < model.linkCount(); ++l)
+    if (keep_link[l] && model.parentLink(l) >= 0 && keep_link[model.parentLink(l)])
+      builder.addJoint(model.joint(model.parentJointOfLink(l)));
+  return builder.build(options);
+}
+
+}  // namespace detail
+
+/// The chain from `root` to `tip` (root must be `tip` or one of its ancestors). Links off the path
+/// are not part of the result, as with KDL's getChain.
+template <typename Scalar>
+Model<Scalar> extractChain(const Model<Scalar>& model, const std::string& root, const std::string& tip,
+                           const BuildOptions& options = BuildOptions()) {
+  const int r = model.linkIndex(root), t = model.linkIndex(tip);
+  if (!model.isAncestorLink(r, t))
+    throw ModelError("no chain from link '" + root + "' to link '" + tip + "': '" + root +
+                     "' is not an ancestor of '" + tip + "'");
+  std::vector<bool> keep(model.linkCount(), false);
+  for (int l = t; l != r; l = model.parentLink(l)) keep[l] = true;
+  keep[r] = true;
+  return detail::buildFromLinks(model, keep, options);
+}
+
+/// Everything below `root`, with `root` as the new root link.
+template <typename Scalar>
+Model<Scalar> extractSubtree(const Model<Scalar>& model, const std::string& root,
+                             const BuildOptions& options = BuildOptions()) {
+  const int r = model.linkIndex(root);
+  std::vector<bool> keep(model.linkCount(), false);
+  for (int l = 0; l < model.linkCount(); ++l) keep[l] = model.isAncestorLink(r, l);
+  return detail::buildFromLinks(model, keep, options);
+}
+
+/// The same model with rotor inertia d[i] on movable joint i (model order).
+template <typename Scalar, typename Vector>
+Model<Scalar> withRotorInertias(const Model<Scalar>& model, const Vector& d, const BuildOptions& options = BuildOptions()) {
+  if (static_cast<int>(d.size()) != model.dof())
+    throw ModelError("rotor inertias: expected " + std::to_string(model.dof()) + " values, got " +
+                     std::to_string(d.size()));
+  ModelBuilder<Scalar> builder;
+  for (const auto& l : model.linkDescriptions()) builder.addLink(l);
+  for (const auto& j : model.jointDescriptions()) builder.addJoint(j);
+  for (int b = 0; b < model.dof(); ++b) builder.setRotorInertia(model.jointName(b), Scalar(d[b]));
+  return builder.build(options);
+}
+
+}  // namespace vereshchagin
