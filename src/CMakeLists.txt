@@ -1,9 +1,44 @@
-# Compiled parts: the command-line program (and, from the model issue on, the URDF loader).
+# Compiled parts: the URDF loader (component vereshchagin::urdf) and the command-line program.
+
+if(VERESHCHAGIN_WITH_URDF)
+  # urdfdom's package config also finds console_bridge and urdfdom_headers; its urdfdom_model target
+  # brings TinyXML (urdfdom's public parser header includes tinyxml.h, and the loader reads the
+  # document's element order with it).
+  find_package(urdfdom REQUIRED)
+
+  add_library(vereshchagin_urdf io/urdf.cpp)
+  add_library(vereshchagin::urdf ALIAS vereshchagin_urdf)
+  set_target_properties(vereshchagin_urdf PROPERTIES
+    EXPORT_NAME urdf
+    OUTPUT_NAME vereshchagin_urdf
+    POSITION_INDEPENDENT_CODE ON)
+  target_compile_features(vereshchagin_urdf PUBLIC cxx_std_17)
+  # The public header includes only our own headers; urdfdom is an implementation detail (PRIVATE), and
+  # imported targets' include directories are SYSTEM, so warnings in urdfdom/console_bridge headers
+  # cannot fail our -Werror build.
+  target_link_libraries(vereshchagin_urdf
+    PUBLIC vereshchagin::vereshchagin
+    PRIVATE urdfdom::urdfdom_model)
+  vereshchagin_target_warnings(vereshchagin_urdf)
+
+  install(TARGETS vereshchagin_urdf EXPORT vereshchaginUrdfTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(EXPORT vereshchaginUrdfTargets NAMESPACE vereshchagin:: DESTINATION ${VERESHCHAGIN_CMAKE_DIR})
+endif()
 
 if(VERESHCHAGIN_BUILD_CLI)
   add_executable(vereshchagin_cli cli/main.cpp)
   set_target_properties(vereshchagin_cli PROPERTIES OUTPUT_NAME vereshchagin)
   target_link_libraries(vereshchagin_cli PRIVATE vereshchagin::vereshchagin)
+  if(TARGET vereshchagin::urdf)
+    target_link_libraries(vereshchagin_cli PRIVATE vereshchagin::urdf)
+    target_compile_definitions(vereshchagin_cli PRIVATE VERESHCHAGIN_HAVE_URDF=1
+      VERESHCHAGIN_SOURCE_ROBOTS="${PROJECT_SOURCE_DIR}/robots"
+      VERESHCHAGIN_INSTALLED_ROBOTS="${CMAKE_INSTALL_FULL_DATADIR}/vereshchagin/robots")
+    install(DIRECTORY ${PROJECT_SOURCE_DIR}/robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/vereshchagin/robots)
+  endif()
   vereshchagin_target_warnings(vereshchagin_cli)
   install(TARGETS vereshchagin_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

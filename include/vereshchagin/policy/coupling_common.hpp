@@ -7,7 +7,9 @@
 // rank decision is made on the unit-scaled L̃ = S⁻¹ L S⁻¹ with S = √diag(L), where eigenvalues λ̃ are
 // compared with the largest one:
 //   λ̃ ≤ lost · λ̃_max           the direction is lost: dropped, never enforced;
-//   λ̃ < near_singular · λ̃_max  the direction is kept but the task is reported near singular.
+//   λ̃ < near_singular · λ̃_max  the direction is kept but the task is reported near singular;
+// and each row's own diagonal is compared with the largest diagonal in the same way (see
+// computeScaling), so a row whose mobility vanishes is not hidden by the scaling.
 // Solves are Euclidean in the rows as written: ν = (P L P)⁺ r with P the projector off the lost
 // directions, which is L⁺ r when L is exactly singular (the minimum-norm least-squares answer).
 
@@ -16,6 +18,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 
 #include "vereshchagin/spatial/types.hpp"
 
@@ -26,6 +29,11 @@ template <typename Scalar>
 struct CouplingThresholds {
   Scalar lost = Scalar(1e-11);
   Scalar near_singular = Scalar(1e-6);
+  /// Optional damped least squares instead of exact enforcement, on the unit-scaled L̃ = S⁻¹LS⁻¹:
+  /// ν = S⁻¹ (L̃² + μ²)⁻¹ L̃ S⁻¹ r with μ = near_singular · λ̃_max. Continuous and bounded through
+  /// singularities, at the price of meeting each direction only to within (μ/λ̃)² of its row. Rank
+  /// and status are reported as without damping.
+  bool damped = false;
 };
 
 enum class CouplingStatus {
@@ -58,7 +66,9 @@ class CouplingCommon {
   /// The diagonal scaling S (S⁻¹ L S⁻¹ is what ranks are decided on).
   const VectorX<Scalar>& scaling() const { return scale_; }
   /// Orthonormal basis of the lost directions in constraint space (m × (m − rank)).
-  Eigen::Block<const MatrixX<Scalar>> lostDirections() const { return null_.leftCols(m_ - rank_); }
+  Eigen::Block<const MatrixX<Scalar>, Eigen::Dynamic, Eigen::Dynamic, true> lostDirections() const {
+    return null_.leftCols(m_ - rank_);
+  }
 
  protected:
   void resizeCommon(int m) {
@@ -69,6 +79,7 @@ class CouplingCommon {
     dense_.setZero(m, m);
     projected_.setZero(m, m);
     ldlt_ = Eigen::LDLT<MatrixX<Scalar>>(m);
+    eigen_ = Eigen::SelfAdjointEigenSolver<MatrixX<Scalar>>(m);
     rhs_.setZero(m);
     col_.setZero(m);
     rank_ = m;
@@ -83,13 +94,21 @@ class CouplingCommon {
   void addToDiagonal(const Eigen::MatrixBase<W>& w, const Scalar& d, int begin, int count) {
     diag_.segment(begin, count) += w.segment(begin, count).cwiseAbs2() / d;
   }
-  /// S = √diag(L); rows whose diagonal is zero or at rounding level (≤ 1e-24 of the largest) are not
-  /// amplified: they get the largest S, so they stay at the bottom of the spectrum.
+  /// S = √diag(L). Unit scaling alone would normalise away a row whose mobility vanishes (its
+  /// diagonal, the inverse effective mass along that row, tends to zero), so each row is also judged
+  /// by its own diagonal against the largest one: a row at or below `lost` of it is not amplified (it
+  /// gets the largest S and so stays at the bottom of the spectrum), and one below `near_singular` of
+  /// it makes the task near singular.
   void computeScaling() {
     using std::sqrt;
     const Scalar max_diag = m_ > 0 ? diag_.maxCoeff() : Scalar(0);
     const Scalar floor_scale = max_diag > Scalar(0) ? sqrt(max_diag) : Scalar(1);
-    for (int j = 0; j < m_; ++j) scale_[j] = diag_[j] > Scalar(1e-24) * max_diag ? sqrt(diag_[j]) : floor_scale;
+    weak_row_ = false;
+    for (int j = 0; j < m_; ++j) {
+      const bool kept = diag_[j] > thresholds_.lost * max_diag;
+      scale_[j] = kept ? sqrt(diag_[j]) : floor_scale;
+      if (kept && diag_[j] < thresholds_.near_singular * max_diag) weak_row_ = true;
+    }
   }
   /// Rank and status from scaled eigenvalue estimates (any order), largest = `largest`.
   template <typename V>
@@ -103,6 +122,7 @@ class CouplingCommon {
         if (lambda[k] < thresholds_.near_singular * largest) near = true;
       }
     }
+    near = near || weak_row_;
     status_ = rank_ < m_ ? CouplingStatus::Singular : (near ? CouplingStatus::NearSingular : CouplingStatus::FullRank);
   }
   /// Orthonormalises the first k columns of null_ in place (modified Gram–Schmidt, twice for accuracy).
@@ -144,13 +164,35 @@ class CouplingCommon {
     for (int a = 0; a < k; ++a) nu -= n.col(a).dot(nu) * n.col(a);
   }
 
+  /// Damped least squares (thresholds().damped) in the unit-scaled metric, so that the damping does
+  /// not depend on units: with S⁻¹ L S⁻¹ = V Λ Vᵀ, ν = S⁻¹ V diag(λ / (λ² + μ²)) Vᵀ S⁻¹ r and
+  /// μ = near_singular · λ_max. Needs dense_ = L and the scaling of finish().
+  template <typename R, typename Nu>
+  void dampedSolve(const Eigen::MatrixBase<R>& r, Eigen::MatrixBase<Nu>& nu) {
+    projected_ = scale_.cwiseInverse().asDiagonal() * dense_ * scale_.cwiseInverse().asDiagonal();
+    eigen_.compute(projected_);
+    const auto& lambda = eigen_.eigenvalues();
+    const Scalar mu = thresholds_.near_singular * (m_ > 0 ? lambda.maxCoeff() : Scalar(0));
+    rhs_ = r.cwiseQuotient(scale_);
+    col_.noalias() = eigen_.eigenvectors().transpose() * rhs_;
+    for (int k = 0; k < m_; ++k) {
+      const Scalar l = lambda[k] > Scalar(0) ? lambda[k] : Scalar(0);
+      const Scalar denominator = l * l + mu * mu;
+      col_[k] = denominator > Scalar(0) ? col_[k] * l / denominator : Scalar(0);
+    }
+    nu.noalias() = eigen_.eigenvectors() * col_;
+    nu.array() /= scale_.array();
+  }
+
   CouplingThresholds<Scalar> thresholds_;
   int m_ = 0;
   int rank_ = 0;
+  bool weak_row_ = false;
   CouplingStatus status_ = CouplingStatus::FullRank;
   VectorX<Scalar> diag_, scale_, rhs_, col_;
   MatrixX<Scalar> null_, dense_, projected_;
   Eigen::LDLT<MatrixX<Scalar>> ldlt_;
+  Eigen::SelfAdjointEigenSolver<MatrixX<Scalar>> eigen_;
 };
 
 }  // namespace detail

@@ -81,6 +81,11 @@ class LdltRankOne : public detail::CouplingCommon<ScalarT> {
     this->orthonormalizeLost(k);
   }
   void solve(const VectorX<Scalar>& r, VectorX<Scalar>& nu) {
+    if (this->thresholds_.damped) {
+      reconstruct(this->dense_);
+      this->dampedSolve(r, nu);
+      return;
+    }
     if (this->rank_ == this->m_) {
       nu = r;
       lower_.template triangularView<Eigen::UnitLower>().solveInPlace(nu);

@@ -49,6 +49,10 @@ class Rrqr : public detail::CouplingCommon<ScalarT> {
     this->orthonormalizeLost(k);
   }
   void solve(const VectorX<Scalar>& r, VectorX<Scalar>& nu) {
+    if (this->thresholds_.damped) {
+      this->dampedSolve(r, nu);
+      return;
+    }
     if (this->rank_ == this->m_) {  // L̃ = Q R Pᵀ: ν = S⁻¹ P R⁻¹ Qᵀ S⁻¹ r (by hand: QR::solve allocates)
       tmp_ = r.cwiseQuotient(this->scale_);
       workspace_.noalias() = q_.transpose() * tmp_;

@@ -65,6 +65,11 @@ class Svd : public detail::CouplingCommon<ScalarT> {
     this->orthonormalizeLost(k);
   }
   void solve(const VectorX<Scalar>& r, VectorX<Scalar>& nu) {
+    if (this->thresholds_.damped) {
+      reconstruct(this->dense_);
+      this->dampedSolve(r, nu);
+      return;
+    }
     if (this->rank_ == this->m_) {  // L⁻¹ r = S⁻¹ Ṽ Σ̃⁻² Ṽᵀ S⁻¹ r
       scaled_rhs_ = r.cwiseQuotient(this->scale_);
       tmp_.noalias() = svd_.matrixV().transpose() * scaled_rhs_;

@@ -169,6 +169,10 @@ class HybridDynamics {
   /// w_i = A_iᵀ S_i per joint (internal column order), D_i per joint: the rank-one stream the policy saw.
   const MatrixX<Scalar>& couplingTerms() const { return w_; }
   const VectorX<Scalar>& jointArticulatedInertias() const { return ws_.d; }
+  /// Bodies [i, subtreeBodyEnd(i)) form the subtree of body i (model order is depth-first).
+  int subtreeBodyEnd(int body) const { return subtree_end_[body]; }
+  /// The constraint set of internal column c.
+  int setOfInternalColumn(int c) const { return set_of_column_[c]; }
   /// The body columns [col_begin, col_end) of the constraints in the subtree of body i (internal order).
   int subtreeColumnBegin(int body) const { return col_begin_[body]; }
   int subtreeColumnEnd(int body) const { return col_end_[body]; }

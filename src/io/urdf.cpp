@@ -1,0 +1,289 @@
+// The URDF loader: the only translation unit that includes urdfdom (and its TinyXML).
+//
+// Steps: (1) TinyXML reads the document once, for a precise XML error and for the file order of the
+// robot-level <link> and <joint> elements (urdfdom keeps both in std::maps, i.e. sorted by name);
+// (2) urdfdom parses the URDF while a console_bridge handler captures its error messages (urdfdom
+// reports some defects, e.g. a mass of "inf", only as a log message and still returns a model);
+// (3) every urdfdom link and joint becomes a LinkDescription / JointDescription, joints in file order,
+// so that ModelBuilder's depth-first pre-order takes children in file order; (4) ModelBuilder
+// validates and builds. Every error is a UrdfError "<source>: <message>".
+
+#include "vereshchagin/io/urdf.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <vector>
+
+#include <console_bridge/console.h>
+#include <tinyxml.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include "vereshchagin/spatial/rotation.hpp"
+
+namespace vereshchagin {
+namespace {
+
+const char* const kStringSource = "<string>";
+
+// ---------------------------------------------------------------------------------------------------
+// console_bridge capture
+
+/// Receives urdfdom's console_bridge messages while a parse runs: errors are kept for our exception,
+/// everything else goes on to the handler that was installed before (so warnings still show where the
+/// user expects them). Allocated once and never freed: console_bridge remembers the previous handler
+/// and could hand this pointer back later (restorePreviousOutputHandler), so it must never dangle.
+class CapturingHandler : public console_bridge::OutputHandler {
+ public:
+  void start() {
+    errors_.clear();
+    forward_ = console_bridge::getOutputHandler();
+    level_before_ = console_bridge::getLogLevel();
+    // Errors must reach us even if the user silenced console_bridge (level NONE).
+    if (level_before_ > console_bridge::CONSOLE_BRIDGE_LOG_ERROR)
+      console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_ERROR);
+    capturing_ = true;
+    console_bridge::useOutputHandler(this);
+  }
+  void stop() {
+    console_bridge::useOutputHandler(forward_);
+    console_bridge::setLogLevel(level_before_);
+    capturing_ = false;
+  }
+  const std::vector<std::string>& errors() const { return errors_; }
+
+  void log(const std::string& text, console_bridge::LogLevel level, const char* filename, int line) override {
+    if (capturing_ && level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) {
+      errors_.push_back(trimmed(text));
+    } else if (forward_ != nullptr && forward_ != this && level >= level_before_) {
+      forward_->log(text, level, filename, line);
+    }
+  }
+
+ private:
+  static std::string trimmed(const std::string& s) {
+    const auto first = s.find_first_not_of(" \t\r\n");
+    if (first == std::string::npos) return std::string();
+    return s.substr(first, s.find_last_not_of(" \t\r\n") - first + 1);
+  }
+
+  std::vector<std::string> errors_;
+  console_bridge::OutputHandler* forward_ = nullptr;
+  console_bridge::LogLevel level_before_ = console_bridge::CONSOLE_BRIDGE_LOG_WARN;
+  bool capturing_ = false;
+};
+
+/// The handler is process-global state of console_bridge: parses are serialised here.
+std::mutex& parseMutex() {
+  static std::mutex m;
+  return m;
+}
+CapturingHandler& capturingHandler() {
+  static CapturingHandler* h = new CapturingHandler;  // intentionally never deleted (see above)
+  return *h;
+}
+
+struct ParseResult {
+  urdf::ModelInterfaceSharedPtr model;
+  std::vector<std::string> errors;  // urdfdom's error messages (and an exception's text, if any)
+};
+
+ParseResult parseWithUrdfdom(const std::string& xml) {
+  std::lock_guard<std::mutex> lock(parseMutex());
+  CapturingHandler& handler = capturingHandler();
+  handler.start();
+  ParseResult result;
+  try {
+    result.model = urdf::parseURDF(xml);
+  } catch (const std::exception& e) {
+    result.model.reset();
+    handler.stop();
+    result.errors = handler.errors();
+    result.errors.push_back(e.what());
+    return result;
+  }
+  handler.stop();
+  result.errors = handler.errors();
+  return result;
+}
+
+std::string joined(const std::vector<std::string>& messages) {
+  std::string s;
+  for (const auto& m : messages) {
+    if (m.empty()) continue;
+    if (!s.empty()) s += "; ";
+    s += m;
+  }
+  return s;
+}
+
+// ---------------------------------------------------------------------------------------------------
+// File order of the robot-level elements
+
+struct ElementOrder {
+  std::vector<std::string> links;
+  std::vector<std::string> joints;
+};
+
+/// Parses the document with TinyXML (the library urdfdom itself uses): throws on malformed XML with
+/// the position of the error, and returns the names of <robot>'s <link> and <joint> children in file
+/// order. Nested elements of the same name (e.g. <transmission><joint name=...>) are not robot-level
+/// joints and are not listed, exactly as urdfdom ignores them.
+ElementOrder scanElementOrder(const std::string& source, const std::string& xml) {
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  if (doc.Error()) {
+    std::ostringstream os;
+    os << "XML parse error: " << doc.ErrorDesc();
+    if (doc.ErrorRow() > 0) os << " (line " << doc.ErrorRow() << ", column " << doc.ErrorCol() << ")";
+    throw UrdfError(source, os.str());
+  }
+  ElementOrder order;
+  const TiXmlElement* robot = doc.FirstChildElement("robot");
+  if (robot == nullptr) return order;  // urdfdom reports the missing <robot> element
+  for (const TiXmlElement* e = robot->FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
+    const char* name = e->Attribute("name");
+    if (name == nullptr) continue;  // urdfdom reports it
+    const std::string tag = e->ValueStr();
+    if (tag == "link") order.links.emplace_back(name);
+    if (tag == "joint") order.joints.emplace_back(name);
+  }
+  return order;
+}
+
+// ---------------------------------------------------------------------------------------------------
+// urdfdom → descriptions
+
+Vector3<double> toVector(const urdf::Vector3& v) { return Vector3<double>(v.x, v.y, v.z); }
+
+/// The rotation urdfdom parsed. urdfdom turns <origin rpy> into a unit quaternion (it keeps nothing
+/// else); the matrix of that quaternion is R = Rz(yaw) Ry(pitch) Rx(roll) to rounding, which the tests
+/// check against rotationRollPitchYaw. (urdfdom's Rotation::getRPY is not used: near pitch = ±π/2 it
+/// snaps the angles, which would change the rotation by up to ~5e-3 rad.)
+Matrix3<double> toRotation(const urdf::Rotation& r) { return rotationFromQuaternion(r.w, r.x, r.y, r.z); }
+
+Transform<double> toTransform(const urdf::Pose& p) { return Transform<double>(toRotation(p.rotation), toVector(p.position)); }
+
+RigidBodyInertia<double> toInertia(const urdf::Link& link) {
+  if (!link.inertial) return RigidBodyInertia<double>();  // no <inertial>: a massless frame
+  const urdf::Inertial& in = *link.inertial;
+  Matrix3<double> i_urdf;
+  i_urdf << in.ixx, in.ixy, in.ixz,
+            in.ixy, in.iyy, in.iyz,
+            in.ixz, in.iyz, in.izz;
+  // <inertial><origin> places the COM and turns the axes in which <inertia> is written.
+  const Matrix3<double> r = toRotation(in.origin.rotation);
+  Matrix3<double> i_com = r * i_urdf * r.transpose();
+  i_com = (0.5 * (i_com + i_com.transpose())).eval();
+  return RigidBodyInertia<double>(in.mass, toVector(in.origin.position), i_com);
+}
+
+JointDescription<double> toJointDescription(const std::string& source, const urdf::Joint& j) {
+  JointDescription<double> d;
+  d.name = j.name;
+  d.parent = j.parent_link_name;
+  d.child = j.child_link_name;
+  switch (j.type) {
+    case urdf::Joint::REVOLUTE: d.type = JointType::Revolute; break;
+    case urdf::Joint::CONTINUOUS: d.type = JointType::Continuous; break;
+    case urdf::Joint::PRISMATIC: d.type = JointType::Prismatic; break;
+    case urdf::Joint::FIXED: d.type = JointType::Fixed; break;
+    case urdf::Joint::PLANAR:
+      throw UrdfError(source, "unsupported joint type 'planar' on joint '" + j.name +
+                                  "' (supported: revolute, continuous, prismatic, fixed)");
+    case urdf::Joint::FLOATING:
+      throw UrdfError(source, "unsupported joint type 'floating' on joint '" + j.name +
+                                  "' (the model has a fixed base; supported: revolute, continuous, prismatic, fixed)");
+    default:
+      throw UrdfError(source, "unsupported joint type on joint '" + j.name + "'");
+  }
+  if (j.mimic)
+    throw UrdfError(source, "mimic joints are not supported: joint '" + j.name + "' mimics '" + j.mimic->joint_name +
+                                "' (give it its own coordinate, or remove the <mimic> element)");
+  d.origin = toTransform(j.parent_to_joint_origin_transform);
+  if (isMovable(d.type)) d.axis = toVector(j.axis);  // urdfdom already applied the default (1, 0, 0)
+  if (j.limits) {
+    if (d.type == JointType::Revolute || d.type == JointType::Prismatic) {
+      d.limits.lower = j.limits->lower;
+      d.limits.upper = j.limits->upper;
+    }
+    if (isMovable(d.type)) {
+      d.limits.velocity = j.limits->velocity;
+      d.limits.effort = j.limits->effort;
+    }
+  }
+  return d;
+}
+
+Model<double> buildModel(const std::string& source, const std::string& xml, const UrdfOptions& options) {
+  const ElementOrder order = scanElementOrder(source, xml);
+  const ParseResult parsed = parseWithUrdfdom(xml);
+  if (!parsed.model) {
+    const std::string why = joined(parsed.errors);
+    throw UrdfError(source, "URDF parse error: " + (why.empty() ? std::string("urdfdom rejected the document") : why));
+  }
+  if (!parsed.errors.empty())  // urdfdom returned a model but reported defects (it zeroes what it could not read)
+    throw UrdfError(source, "URDF error: " + joined(parsed.errors) +
+                                " (urdfdom would go on with the unreadable values set to zero)");
+  const urdf::ModelInterface& urdf_model = *parsed.model;
+
+  // Links and joints in file order; anything the scan missed (there should be nothing) after them.
+  std::vector<std::string> link_names, joint_names;
+  std::set<std::string> seen;
+  for (const auto& n : order.links)
+    if (urdf_model.links_.count(n) && seen.insert("l:" + n).second) link_names.push_back(n);
+  for (const auto& kv : urdf_model.links_)
+    if (seen.insert("l:" + kv.first).second) link_names.push_back(kv.first);
+  for (const auto& n : order.joints)
+    if (urdf_model.joints_.count(n) && seen.insert("j:" + n).second) joint_names.push_back(n);
+  for (const auto& kv : urdf_model.joints_)
+    if (seen.insert("j:" + kv.first).second) joint_names.push_back(kv.first);
+
+  std::vector<JointDescription<double>> joints;
+  for (const auto& n : joint_names) joints.push_back(toJointDescription(source, *urdf_model.joints_.at(n)));
+
+  for (const auto& [name, d] : options.rotor_inertia) {
+    auto it = std::find_if(joints.begin(), joints.end(), [&](const JointDescription<double>& j) { return j.name == name; });
+    if (it == joints.end())
+      throw UrdfError(source, "rotor inertia given for joint '" + name + "', which is not a joint of this URDF");
+    if (!isMovable(it->type))
+      throw UrdfError(source, "rotor inertia given for joint '" + name + "', which is fixed (it has no coordinate)");
+    it->rotor_inertia = d;
+  }
+
+  ModelBuilder<double> builder;
+  for (const auto& n : link_names) builder.addLink(n, toInertia(*urdf_model.links_.at(n)));
+  for (const auto& j : joints) builder.addJoint(j);
+  try {
+    return builder.build(options.build);
+  } catch (const UrdfError&) {
+    throw;
+  } catch (const ModelError& e) {
+    throw UrdfError(source, e.what());
+  }
+}
+
+}  // namespace
+
+Model<double> loadUrdfString(const std::string& xml, const UrdfOptions& options) {
+  return buildModel(kStringSource, xml, options);
+}
+
+Model<double> loadUrdfFile(const std::string& path, const UrdfOptions& options) {
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status)) throw UrdfError(path, "file not found");
+  if (std::filesystem::is_directory(status)) throw UrdfError(path, "is a directory, not a URDF file");
+  std::ifstream in(path, std::ios::in | std::ios::binary);
+  if (!in) throw UrdfError(path, "cannot open the file for reading");
+  std::ostringstream contents;
+  contents << in.rdbuf();
+  if (in.bad()) throw UrdfError(path, "error while reading the file");
+  return buildModel(path, contents.str(), options);
+}
+
+}  // namespace vereshchagin

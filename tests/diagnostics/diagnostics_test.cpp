@@ -1,0 +1,317 @@
+// Singularity diagnostics: the rank the solver's policies reveal equals rank(AᵀJ) from the geometric
+// Jacobian on many random and constructed singular tasks; the report's KUKA case; lost directions
+// produce no joint torque; feasible tasks leave nothing unmet; behaviour on a walk into the elbow
+// singularity.
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+
+#include <Eigen/SVD>
+
+#include "support/random.hpp"
+#include "vereshchagin/io/urdf.hpp"
+#include "vereshchagin/model/random_model.hpp"
+#include "vereshchagin/vereshchagin.hpp"
+
+namespace {
+
+using namespace vereshchagin;
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+const Vector3<double> kGravity(0, 0, -9.81);
+
+Model<double> kuka() { return loadUrdfFile(std::string(VERESHCHAGIN_SOURCE_DIR) + "/robots/kuka_lwr.urdf"); }
+
+AccelerationConstraint<double> constraintSet(int link, Frame frame, const MatrixXd& directions) {
+  AccelerationConstraint<double> c;
+  c.link = link;
+  c.frame = frame;
+  c.directions = directions;
+  c.acceleration_energy = VectorXd::Zero(directions.cols());
+  return c;
+}
+
+// Jc = AᵀJ, every set's rows in order.
+MatrixXd constraintJacobian(const Model<double>& model, const VectorXd& q, const AccelerationConstraints<double>& sets) {
+  Workspace<double> ws(model);
+  forwardKinematics(model, ws, q);
+  MatrixXd jc(constraintRowCount(sets), model.dof());
+  MatrixXd j(6, model.dof());
+  int row = 0;
+  for (const auto& s : sets) {
+    linkJacobian(model, ws, s.link, s.frame, j);
+    jc.middleRows(row, s.directions.cols()) = s.directions.transpose() * j;
+    row += static_cast<int>(s.directions.cols());
+  }
+  return jc;
+}
+
+// Ground truth rank of AᵀJ (rows normalised, so the units of a row do not matter). Returns −1 when a
+// singular value ratio lies in the grey zone where no threshold can be called right.
+int referenceRank(const MatrixXd& jc) {
+  MatrixXd normalised = jc;
+  for (int r = 0; r < jc.rows(); ++r) {
+    const double n = jc.row(r).norm();
+    normalised.row(r) = n > 1e-12 ? MatrixXd(jc.row(r) / n) : MatrixXd::Zero(1, jc.cols());
+  }
+  Eigen::JacobiSVD<MatrixXd> svd(normalised);
+  const VectorXd s = svd.singularValues();
+  if (s.size() == 0 || s[0] == 0.0) return 0;
+  int rank = 0;
+  for (int k = 0; k < s.size(); ++k) {
+    const double ratio = s[k] / s[0];
+    if (ratio > 1e-10 && ratio < 1e-4) return -1;
+    rank += ratio >= 1e-4 ? 1 : 0;
+  }
+  return rank;
+}
+
+struct Case {
+  Model<double> model;
+  VectorXd q, qd, tau;
+  AccelerationConstraints<double> sets;
+};
+
+// Random and constructed-singular cases, deterministic from the index.
+Case makeCase(int index, const Model<double>& lwr) {
+  test::Random rng(1000u + static_cast<std::uint32_t>(index));
+  const int kind = index % 6;
+  Case c{lwr, VectorXd(), VectorXd(), VectorXd(), {}};
+  if (kind <= 2) {  // random chains or trees, generic (0), duplicated directions (1), more rows than joints (2)
+    RandomModelOptions options;
+    options.links = kind == 2 ? 2 + index % 3 : 3 + index % 10;
+    options.tree = index % 4 == 3;
+    options.tool_frames = 1;
+    c.model = randomModel<double>(options, 77u + static_cast<std::uint32_t>(index));
+  }
+  const Model<double>& model = c.model;
+  const int n = model.dof();
+  c.q = rng.matrix(n, 1, -2.0, 2.0);
+  c.qd = rng.matrix(n, 1);
+  c.tau = rng.matrix(n, 1);
+  const Frame frames[3] = {Frame::Base, Frame::Link, Frame::LinkBaseAligned};
+  const Frame frame = frames[index % 3];
+  const int tip = model.linkCount() - 1;
+  if (kind == 0) {
+    const int m = 1 + index % 8;
+    c.sets.push_back(constraintSet(tip, frame, rng.matrix(6, m)));
+    if (index % 5 == 0 && model.linkCount() > 3)  // a second set on an intermediate link
+      c.sets.push_back(constraintSet(model.linkCount() / 2, frame, rng.matrix(6, 2)));
+  } else if (kind == 1) {
+    MatrixXd a = rng.matrix(6, 4);
+    a.col(3) = 0.5 * a.col(0) - 2.0 * a.col(1);  // exactly dependent
+    c.sets.push_back(constraintSet(tip, frame, a));
+  } else if (kind == 2) {
+    c.sets.push_back(constraintSet(tip, frame, rng.matrix(6, 6)));
+  } else {
+    // The KUKA LWR: stretched (3), elbow at zero (4), wrist axes aligned (5); identity rows or subsets.
+    if (kind == 3) c.q.setZero();
+    if (kind == 4) c.q[3] = 0.0;
+    if (kind == 5) c.q[5] = 0.0;
+    const int rows = 3 + index % 4;
+    MatrixXd a = MatrixXd::Identity(6, 6).leftCols(rows);
+    if (index % 2) a = MatrixXd::Identity(6, 6).rightCols(rows);
+    const int link = (index / 6) % 2 ? lwr.linkIndex("tool0") : lwr.linkIndex("link_7");
+    c.sets.push_back(constraintSet(link, frame, a));
+  }
+  for (auto& s : c.sets) s.acceleration_energy = rng.matrix(s.directions.cols(), 1);
+  return c;
+}
+
+struct RankTally {
+  int cases = 0, grey = 0, agree = 0, reported_higher = 0, reported_lower = 0;
+};
+
+template <typename Policy>
+RankTally tallyRanks(int count) {
+  const Model<double> lwr = kuka();
+  RankTally t;
+  for (int i = 0; i < count; ++i) {
+    const Case c = makeCase(i, lwr);
+    const int truth = referenceRank(constraintJacobian(c.model, c.q, c.sets));
+    ++t.cases;
+    if (truth < 0) {
+      ++t.grey;
+      continue;
+    }
+    HybridDynamics<double, Policy> solver(c.model, constraintRowCount(c.sets));
+    EXPECT_EQ(solver.compute(c.q, c.qd, c.tau, kGravity, {}, c.sets), SolveStatus::Success);
+    const int rank = solver.policy().rank();
+    if (rank == truth) ++t.agree;
+    if (rank > truth) ++t.reported_higher;
+    if (rank < truth) ++t.reported_lower;
+  }
+  return t;
+}
+
+void printTally(const char* policy, const RankTally& t) {
+  std::printf("[ rank ] %-12s %d cases, %d in the grey zone, %d agree, %d reported too high (false full rank), "
+              "%d too low\n",
+              policy, t.cases, t.grey, t.agree, t.reported_higher, t.reported_lower);
+}
+
+constexpr int kRankCases = 1200;
+
+TEST(RankAgreement, SvdMatchesJacobianRankEverywhere) {
+  const RankTally t = tallyRanks<Svd<double>>(kRankCases);
+  printTally("Svd", t);
+  EXPECT_GE(t.cases - t.grey, 1000);
+  EXPECT_EQ(t.reported_higher + t.reported_lower, 0);
+}
+
+TEST(RankAgreement, RrqrMatchesJacobianRankEverywhere) {
+  const RankTally t = tallyRanks<Rrqr<double>>(kRankCases);
+  printTally("Rrqr", t);
+  EXPECT_GE(t.cases - t.grey, 1000);
+  EXPECT_EQ(t.reported_higher + t.reported_lower, 0);
+}
+
+TEST(RankAgreement, LdltRankOneFalseNegativesAreCountedAndRare) {
+  // LDLᵀ without pivoting is not rank revealing: it may report a lost direction as kept (rank too
+  // high), never the reverse. The count is printed; docs/singularity.md quotes it.
+  const RankTally t = tallyRanks<LdltRankOne<double>>(kRankCases);
+  printTally("LdltRankOne", t);
+  EXPECT_GE(t.cases - t.grey, 1000);
+  EXPECT_EQ(t.reported_lower, 0);
+  EXPECT_LE(t.reported_higher, (t.cases - t.grey) / 20);
+}
+
+template <typename Policy>
+class KukaStretched : public ::testing::Test {};
+using Policies = ::testing::Types<Svd<double>, LdltRankOne<double>, Rrqr<double>>;
+TYPED_TEST_SUITE(KukaStretched, Policies);
+
+// The report's case: the arm stretched along z, the end effector fully constrained.
+TYPED_TEST(KukaStretched, RankThreeOfSixWithTheReportedLostSubspace) {
+  const Model<double> model = kuka();
+  AccelerationConstraints<double> sets{constraintSet(model.linkIndex("link_7"), Frame::LinkBaseAligned, MatrixXd::Identity(6, 6))};
+  HybridDynamics<double, TypeParam> solver(model, 6);
+  const VectorXd zero = VectorXd::Zero(model.dof());
+  ASSERT_EQ(solver.compute(zero, zero, zero, kGravity, {}, sets), SolveStatus::Success);
+  const SingularityReport<double> report = singularityReport(solver, sets);
+  EXPECT_EQ(report.constraints, 6);
+  EXPECT_EQ(report.rank, 3);
+  EXPECT_EQ(report.status, CouplingStatus::Singular);
+  ASSERT_EQ(report.lost_combinations.cols(), 3);
+  // As a subspace: the projector onto the lost directions is the one onto {linear y, linear z, angular x}.
+  MatrixXd expected = MatrixXd::Zero(6, 6);
+  expected(1, 1) = expected(2, 2) = expected(3, 3) = 1.0;
+  const MatrixXd projector = report.lost_combinations * report.lost_combinations.transpose();
+  EXPECT_LT((projector - expected).norm(), 1e-9);
+  EXPECT_EQ(subspaceInWords(Eigen::Matrix<double, 6, Eigen::Dynamic>(report.lost_combinations)),
+            "linear y, linear z, angular x");
+  // Three kept, three (numerically) zero singular values; the condition number of what is kept.
+  ASSERT_EQ(report.singular_values.size(), 6);
+  EXPECT_GT(report.singular_values[2], 0.5);
+  EXPECT_LT(report.singular_values[3], 1e-11 * report.singular_values[0]);
+  EXPECT_NEAR(report.condition_number, report.singular_values[0] / report.singular_values[2], 1e-12);
+  // The rank grows joint by joint from the tip and stops growing at joint 4 (model order 1..7).
+  const std::vector<int> expected_rank{3, 3, 3, 3, 2, 2, 1};
+  EXPECT_EQ(report.rank_by_joint, expected_rank);
+  // Lost directions are reported as wrenches at link_7 in its frame.
+  ASSERT_EQ(report.lost_directions.size(), 3u);
+  for (const auto& lost : report.lost_directions) {
+    EXPECT_EQ(lost.link, model.linkIndex("link_7"));
+    EXPECT_EQ(lost.frame, Frame::LinkBaseAligned);
+    EXPECT_NEAR(lost.wrench.toVector().norm(), 1.0, 1e-12);
+  }
+}
+
+// A force along a lost direction does no work on any joint: Jᵀ (A n) = 0.
+TYPED_TEST(KukaStretched, ForcesAlongLostDirectionsProduceNoJointTorque) {
+  const Model<double> lwr = kuka();
+  int checked = 0;
+  for (int i = 0; i < 120; ++i) {
+    const Case c = makeCase(i, lwr);
+    HybridDynamics<double, TypeParam> solver(c.model, constraintRowCount(c.sets));
+    ASSERT_EQ(solver.compute(c.q, c.qd, c.tau, kGravity, {}, c.sets), SolveStatus::Success);
+    const SingularityReport<double> report = singularityReport(solver, c.sets);
+    if (report.lost_combinations.cols() == 0) continue;
+    const MatrixXd jc = constraintJacobian(c.model, c.q, c.sets);
+    const double scale = jc.norm();
+    for (int j = 0; j < report.lost_combinations.cols(); ++j) {
+      EXPECT_LE((jc.transpose() * report.lost_combinations.col(j)).norm(), 1e-7 * scale) << "case " << i;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 30);
+}
+
+// Feasible tasks (b made from an achievable q̈) leave nothing unmet.
+TYPED_TEST(KukaStretched, UnmetIsZeroForFeasibleTasks) {
+  const Model<double> lwr = kuka();
+  for (int i = 0; i < 120; ++i) {
+    Case c = makeCase(i, lwr);
+    test::Random rng(5000u + static_cast<std::uint32_t>(i));
+    const VectorXd qdd = rng.matrix(c.model.dof(), 1);
+    Workspace<double> ws(c.model);
+    forwardKinematics(c.model, ws, c.q, c.qd, qdd);
+    for (auto& s : c.sets)
+      for (int k = 0; k < s.directions.cols(); ++k)
+        s.acceleration_energy[k] = s.directions.col(k).dot(linkAcceleration(c.model, ws, s.link, s.frame, s.kind).toVector());
+    HybridDynamics<double, TypeParam> solver(c.model, constraintRowCount(c.sets));
+    ASSERT_EQ(solver.compute(c.q, c.qd, c.tau, kGravity, {}, c.sets), SolveStatus::Success);
+    double b_scale = 1.0;
+    for (const auto& s : c.sets) b_scale = std::max(b_scale, s.acceleration_energy.cwiseAbs().maxCoeff());
+    EXPECT_LT(solver.unmet().cwiseAbs().maxCoeff(), 1e-6 * b_scale) << "case " << i;
+  }
+}
+
+// Walking into the elbow singularity q4 → 0 with q̇4 = 0.5 and the tool held still: without damping
+// every output stays finite and q̈ and the torques bounded (KDL's q̈ jumps 200× where its absolute
+// threshold truncates); with damping the outputs are also continuous.
+struct WalkStep {
+  double eps;
+  VectorXd qdd, nu, tau_c;
+};
+
+template <typename Policy>
+std::vector<WalkStep> elbowWalk(bool damped) {
+  const Model<double> model = kuka();
+  AccelerationConstraints<double> sets{constraintSet(model.linkIndex("link_7"), Frame::LinkBaseAligned, MatrixXd::Identity(6, 6))};
+  HybridDynamics<double, Policy> solver(model, 6);
+  CouplingThresholds<double> thresholds;
+  thresholds.damped = damped;
+  solver.policy().setThresholds(thresholds);
+  std::vector<WalkStep> steps;
+  VectorXd q(7), qd = VectorXd::Zero(7);
+  qd[3] = 0.5;
+  for (double eps = 1e-1; eps > 1e-9; eps /= std::pow(10.0, 1.0 / 64)) {  // 64 steps a decade
+    q << 0.3, 0.6, 0.2, eps, 0.4, 0.7, 0.1;
+    EXPECT_EQ(solver.compute(q, qd, VectorXd::Zero(7), kGravity, {}, sets), SolveStatus::Success);
+    steps.push_back({eps, solver.jointAccelerations(), solver.constraintForces(), solver.tauConstraint()});
+  }
+  return steps;
+}
+
+double largestStep(const std::vector<WalkStep>& steps, VectorXd WalkStep::*field) {
+  double largest = 0.0;
+  for (std::size_t k = 1; k < steps.size(); ++k)
+    largest = std::max(largest, (steps[k].*field - steps[k - 1].*field).cwiseAbs().maxCoeff());
+  return largest;
+}
+
+TYPED_TEST(KukaStretched, ElbowWalkStaysBoundedAndDampingMakesItContinuous) {
+  const std::vector<WalkStep> exact = elbowWalk<TypeParam>(false);
+  for (const WalkStep& s : exact) {
+    EXPECT_TRUE(s.qdd.allFinite() && s.nu.allFinite() && s.tau_c.allFinite());
+    EXPECT_LT(s.qdd.cwiseAbs().maxCoeff(), 20.0) << "eps " << s.eps;
+    EXPECT_LT(s.tau_c.cwiseAbs().maxCoeff(), 50.0) << "eps " << s.eps;
+  }
+  // Exact enforcement jumps where the lost threshold is crossed (q̈ by ≈ 3.5×, where KDL's jumps 200×).
+  EXPECT_GT(largestStep(exact, &WalkStep::qdd), 4.0);
+  // Damped least squares: at 64 steps a decade no output jumps, and ν stays bounded.
+  const std::vector<WalkStep> damped = elbowWalk<TypeParam>(true);
+  EXPECT_LT(largestStep(damped, &WalkStep::qdd), 0.6);
+  EXPECT_LT(largestStep(damped, &WalkStep::tau_c), 0.6);
+  double largest_nu = 0.0;
+  for (const WalkStep& s : damped) largest_nu = std::max(largest_nu, s.nu.cwiseAbs().maxCoeff());
+  EXPECT_LT(largest_nu, 2e4);
+  // Far into the singularity both drop the lost direction and agree.
+  EXPECT_LT((damped.back().qdd - exact.back().qdd).norm(), 1e-3);
+}
+
+}  // namespace
