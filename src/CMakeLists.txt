@@ -29,11 +29,16 @@ if(VERESHCHAGIN_WITH_URDF)
 endif()
 
 if(VERESHCHAGIN_BUILD_CLI)
-  add_executable(vereshchagin_cli cli/main.cpp)
+  # The command-line program. `solve` and `info` need the URDF loader; `solve` reads and writes JSON
+  # with nlohmann-json (the only code of the project that touches JSON). Without URDF support the
+  # program keeps `demo` (then the spatial-algebra example), `spatial`, --help and --version.
+  add_executable(vereshchagin_cli cli/main.cpp cli/demo.cpp)
   set_target_properties(vereshchagin_cli PROPERTIES OUTPUT_NAME vereshchagin)
   target_link_libraries(vereshchagin_cli PRIVATE vereshchagin::vereshchagin)
   if(TARGET vereshchagin::urdf)
-    target_link_libraries(vereshchagin_cli PRIVATE vereshchagin::urdf)
+    find_package(nlohmann_json 3 REQUIRED)
+    target_sources(vereshchagin_cli PRIVATE cli/solve.cpp cli/task_io.cpp cli/text_report.cpp cli/info.cpp)
+    target_link_libraries(vereshchagin_cli PRIVATE vereshchagin::urdf nlohmann_json::nlohmann_json)
     target_compile_definitions(vereshchagin_cli PRIVATE VERESHCHAGIN_HAVE_URDF=1
       VERESHCHAGIN_SOURCE_ROBOTS="${PROJECT_SOURCE_DIR}/robots"
       VERESHCHAGIN_INSTALLED_ROBOTS="${CMAKE_INSTALL_FULL_DATADIR}/vereshchagin/robots")

@@ -1,158 +1,139 @@
-// The `vereshchagin` command-line program.
+// The `vereshchagin` command-line program: the command line, and the exit statuses.
+//   0  done (a singular task is still solved)
+//   2  bad input (one line on stderr naming the file and the field) or a wrong command line (usage)
+//   1  internal failure
+// The commands: solve.cpp (with task_io.cpp for JSON and text_report.cpp), info.cpp, demo.cpp.
 
-#include <cmath>
 #include <cstdio>
-#include <cstring>
+#include <exception>
 #include <string>
 #include <vector>
 
-#include "vereshchagin/vereshchagin.hpp"
-#ifdef VERESHCHAGIN_HAVE_URDF
-#include "vereshchagin/io/urdf.hpp"
-#endif
+#include "cli_error.hpp"
+#include "commands.hpp"
+#include "vereshchagin/version.hpp"
+
+namespace vereshchagin::cli {
 
 namespace {
 
-using namespace vereshchagin;
+const char* const kUsage =
+    "usage: vereshchagin solve ROBOT.urdf TASK.json [--policy svd|ldlt|rrqr] [--format json|text]\n"
+    "                          [--allow-nonphysical-inertia]\n"
+    "                              solve one instant of a hybrid-dynamics task (task file format:\n"
+    "                              task-format.md; TASK.json '-' reads standard input); the result is\n"
+    "                              JSON on stdout, or a readable report with --format text\n"
+    "       vereshchagin info ROBOT.urdf [--allow-nonphysical-inertia]\n"
+    "                              root, tips, DoF, masses, links and joints of a robot\n"
+    "       vereshchagin demo      walk the KUKA LWR into a singularity and show the detection\n"
+    "       vereshchagin spatial   a worked Plücker-transform example\n"
+    "       vereshchagin --version print the version\n"
+    "       vereshchagin --help    print this help\n"
+    "options:\n"
+    "  --policy P                  how the coupling matrix is factored (overrides the task's \"policy\";\n"
+    "                              default svd)\n"
+    "  --format F                  json (default) or text\n"
+    "  --allow-nonphysical-inertia load inertias that no rigid body has (e.g. KDL's LWR numbers)\n"
+    "exit status: 0 solved (also when singular), 2 bad input or usage, 1 internal failure\n";
 
-const char* const kAxisNames[6] = {"linear x", "linear y", "linear z", "angular x", "angular y", "angular z"};
+/// Splits the arguments after the command into positionals and options.
+struct Arguments {
+  std::vector<std::string> positional;
+  std::string policy, format;
+  bool allow_nonphysical_inertia = false;
+};
 
-// The lost subspace in words when coordinate axes span it ("linear y, linear z, angular x"),
-// otherwise its basis vectors.
-std::string describeLost(const MatrixX<double>& lost) {
-  if (lost.cols() == 0) return "none";
-  std::string words;
-  int aligned = 0;
-  for (int k = 0; k < lost.rows() && k < 6; ++k) {
-    if (lost.row(k).norm() > 1.0 - 1e-6) {  // e_k lies in the subspace
-      words += (aligned++ ? ", " : "") + std::string(kAxisNames[k]);
+Arguments parseArguments(const std::vector<std::string>& args, bool solve_options) {
+  Arguments a;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& arg = args[i];
+    if (arg.size() < 2 || arg.compare(0, 2, "--") != 0) {  // "-" (stdin) is a positional
+      a.positional.push_back(arg);
+      continue;
+    }
+    const std::size_t eq = arg.find('=');
+    const std::string name = arg.substr(0, eq);
+    auto value = [&]() -> std::string {
+      if (eq != std::string::npos) return arg.substr(eq + 1);
+      if (i + 1 >= args.size()) throw UsageError("option " + name + " needs a value");
+      return args[++i];
+    };
+    if (name == "--allow-nonphysical-inertia" && eq == std::string::npos) {
+      a.allow_nonphysical_inertia = true;
+    } else if (solve_options && name == "--policy") {
+      a.policy = value();
+      if (!policyKindFromName(a.policy)) throw UsageError("--policy: unknown policy '" + a.policy + "' (expected svd, ldlt or rrqr)");
+    } else if (solve_options && name == "--format") {
+      a.format = value();
+      if (a.format != "json" && a.format != "text")
+        throw UsageError("--format: unknown format '" + a.format + "' (expected json or text)");
+    } else {
+      throw UsageError("unknown option '" + arg + "'");
     }
   }
-  if (aligned == lost.cols()) return words;
-  std::string vectors;
-  char buf[64];
-  for (int j = 0; j < lost.cols(); ++j) {
-    vectors += j ? " " : "";
-    vectors += "[";
-    for (int k = 0; k < lost.rows(); ++k) {
-      std::snprintf(buf, sizeof buf, "%s%.3f", k ? " " : "", lost(k, j));
-      vectors += buf;
-    }
-    vectors += "]";
+  return a;
+}
+
+int run(const std::vector<std::string>& args) {
+  if (args.empty()) throw UsageError("no command given");
+  const std::string& command = args[0];
+  const std::vector<std::string> rest(args.begin() + 1, args.end());
+  if (command == "--help" || command == "-h" || command == "help") {
+    std::fputs(kUsage, stdout);
+    return 0;
   }
-  return vectors;
-}
-
-void printRow(const char* label, const VectorX<double>& v) {
-  std::printf("    %-16s", label);
-  for (int i = 0; i < v.size(); ++i) std::printf(" % 10.4g", v[i]);
-  std::printf("\n");
-}
-
-int spatialDemo() {
-  const double pi = 3.14159265358979323846;
-  const Transform<double> x_ab(rotationZ(pi / 2), Vector3<double>(1.0, 0.0, 0.5));
-  const Motion<double> twist_b(Vector3<double>(0.2, 0.0, 0.0), Vector3<double>(0.0, 0.0, 1.0));
-  const Force<double> wrench_b(Vector3<double>(0.0, 10.0, 0.0), Vector3<double>(0.0, 0.0, 2.0));
-  std::printf("Frame B is frame A rotated 90 deg about z, origin (1, 0, 0.5) in A.\n");
-  printRow("twist in B", twist_b.toVector());
-  printRow("twist in A", (x_ab * twist_b).toVector());
-  printRow("wrench in B", wrench_b.toVector());
-  printRow("wrench in A", (x_ab * wrench_b).toVector());
-  std::printf("    power: %.6f W in B, %.6f W in A\n", dot(twist_b, wrench_b), dot(x_ab * twist_b, x_ab * wrench_b));
-  return 0;
-}
-
-#ifdef VERESHCHAGIN_HAVE_URDF
-std::string findRobot(const std::string& name) {
-  const std::string candidates[] = {"robots/" + name, std::string(VERESHCHAGIN_SOURCE_ROBOTS) + "/" + name,
-                                    std::string(VERESHCHAGIN_INSTALLED_ROBOTS) + "/" + name};
-  for (const auto& path : candidates)
-    if (std::FILE* f = std::fopen(path.c_str(), "r")) {
-      std::fclose(f);
-      return path;
-    }
-  return "robots/" + name;
-}
-
-// The KUKA LWR holds its tool still (six constraints, b = 0) while the arm is walked from a regular
-// pose into the stretched singularity q = 0: the solver reports the rank dropping from 6 to 3 and
-// which directions of the task are lost, while q̈, ν and the torques stay finite.
-int solverDemo() {
-  const std::string path = findRobot("kuka_lwr.urdf");
-  const Model<double> model = loadUrdfFile(path);
-  const int n = model.dof();
-  const int tool = model.linkIndex("link_7");
-  AccelerationConstraints<double> task(1);
-  task[0].link = tool;
-  task[0].frame = Frame::LinkBaseAligned;
-  task[0].kind = AccelerationKind::Spatial;
-  task[0].directions = Matrix6X<double>::Identity(6, 6);
-  task[0].acceleration_energy = VectorX<double>::Zero(6);
-  HybridDynamics<double, Svd<double>> solver(model, 6);
-  const Vector3<double> gravity(0, 0, -9.81);
-  VectorX<double> q0(n), qd = VectorX<double>::Zero(n), tau = VectorX<double>::Zero(n);
-  q0 << 0.4, 0.9, 0.3, -1.2, 0.5, 0.8, 0.2;
-
-  std::printf("KUKA LWR (%s), %d joints. Task: hold link_7 still, all six directions\n", path.c_str(), n);
-  std::printf("(frame base_aligned, b = 0, q_dot = 0, tau = 0: the constraints carry the arm).\n");
-  std::printf("The arm is walked from a regular pose q = s * q0 into the stretched singularity q = 0.\n");
-  const double steps[] = {1.0, 0.5, 0.1, 1e-2, 1e-3, 1e-5, 0.0};
-  for (double s : steps) {
-    const VectorX<double> q = s * q0;
-    solver.compute(q, qd, tau, gravity, {}, task);
-    const Svd<double>& p = solver.policy();
-    const VectorX<double>& lambda = p.scaledEigenvalues();
-    const double kept_min = p.rank() > 0 ? lambda[p.rank() - 1] : 0.0;
-    std::printf("\n  s = %-6g rank %d of 6, %s, condition number %.3g\n", s, p.rank(),
-                couplingStatusName(p.status()), kept_min > 0 ? std::sqrt(lambda[0] / kept_min) : 0.0);
-    std::printf("    lost directions: %s\n", describeLost(MatrixX<double>(p.lostDirections())).c_str());
-    printRow("nu", solver.constraintForces());
-    printRow("tau_constraint", solver.tauConstraint());
-    printRow("qdd", solver.jointAccelerations());
-    printRow("unmet", solver.unmet());
+  if (command == "--version") {
+    if (!rest.empty()) throw UsageError("--version takes no arguments");
+    std::printf("vereshchagin %s\n", VERESHCHAGIN_VERSION_STRING);
+    return 0;
   }
-  std::printf("\nAt q = 0 the arm is a vertical line: the tool cannot move along it, nor sideways in the\n"
-              "plane of joints 2/4/6, nor turn about the horizontal axis those joints share. Those rows\n"
-              "are dropped (never enforced with huge torques); the rest are met exactly.\n");
-  return 0;
-}
-#endif
-
-int demo() {
-  std::printf("vereshchagin %s demo\n\n", VERESHCHAGIN_VERSION_STRING);
-#ifdef VERESHCHAGIN_HAVE_URDF
-  try {
-    return solverDemo();
-  } catch (const ModelError& e) {
-    std::fprintf(stderr, "vereshchagin demo: %s\n", e.what());
-    return 2;
+  if (command == "demo" || command == "spatial") {
+    if (!rest.empty()) throw UsageError(command + " takes no arguments");
+    return command == "demo" ? demoCommand() : spatialCommand();
   }
+  if (command == "solve" || command == "info") {
+    const bool solve = command == "solve";
+    const Arguments a = parseArguments(rest, solve);
+    const std::size_t expected = solve ? 2 : 1;
+    if (a.positional.size() != expected)
+      throw UsageError(command + " takes " + (solve ? "2 arguments (ROBOT.urdf TASK.json)" : "1 argument (ROBOT.urdf)") +
+                       ", got " + std::to_string(a.positional.size()));
+#ifndef VERESHCHAGIN_HAVE_URDF
+    std::fprintf(stderr, "vereshchagin %s: this build has no URDF support (VERESHCHAGIN_WITH_URDF=OFF)\n", command.c_str());
+    return 1;
 #else
-  std::printf("(built without URDF support: showing the spatial algebra instead)\n");
-  return spatialDemo();
+    if (!solve) return infoCommand(a.positional[0], a.allow_nonphysical_inertia);
+    SolveOptions options;
+    options.urdf_path = a.positional[0];
+    options.task_path = a.positional[1];
+    if (!a.policy.empty()) options.policy = policyKindFromName(a.policy);
+    options.format = a.format == "text" ? OutputFormat::Text : OutputFormat::Json;
+    options.allow_nonphysical_inertia = a.allow_nonphysical_inertia;
+    return solveCommand(options);
 #endif
-}
-
-int usage(std::FILE* out) {
-  std::fprintf(out,
-               "usage: vereshchagin demo        walk the KUKA LWR into a singularity and show the detection\n"
-               "       vereshchagin spatial     a worked Plücker-transform example\n"
-               "       vereshchagin --version   print the version\n"
-               "       vereshchagin --help      print this help\n");
-  return out == stdout ? 0 : 2;
+  }
+  throw UsageError("unknown command '" + command + "'");
 }
 
 }  // namespace
 
+}  // namespace vereshchagin::cli
+
 int main(int argc, char** argv) {
-  if (argc == 2 && std::strcmp(argv[1], "demo") == 0) return demo();
-  if (argc == 2 && std::strcmp(argv[1], "spatial") == 0) return spatialDemo();
-  if (argc == 2 && std::strcmp(argv[1], "--version") == 0) {
-    std::printf("vereshchagin %s\n", VERESHCHAGIN_VERSION_STRING);
-    return 0;
+  using namespace vereshchagin::cli;
+  try {
+    return run(std::vector<std::string>(argv + 1, argv + argc));
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "vereshchagin: %s\n%s", e.what(), kUsage);
+    return 2;
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "vereshchagin: internal error: %s\n", e.what());
+    return 1;
+  } catch (...) {
+    std::fprintf(stderr, "vereshchagin: internal error (unknown exception)\n");
+    return 1;
   }
-  if (argc == 2 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0)) return usage(stdout);
-  if (argc >= 2) std::fprintf(stderr, "vereshchagin: unknown command '%s'\n", argv[1]);
-  return usage(stderr);
 }

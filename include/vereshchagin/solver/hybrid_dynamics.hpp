@@ -23,6 +23,7 @@
 #include "vereshchagin/algorithms/kinematics.hpp"
 #include "vereshchagin/policy/policy_contract.hpp"
 #include "vereshchagin/solver/acceleration_constraint.hpp"
+#include "vereshchagin/spatial/products.hpp"
 
 namespace vereshchagin {
 
@@ -280,7 +281,10 @@ class HybridDynamics {
     const Vector6<Scalar> u_vec = ws_.u_force[i].toVector();
     // A^a = A − U wᵀ / D, and the energy the subtree's constraints see through this joint.
     if (cc > 0) {
-      a_i.noalias() -= u_vec * (w_.col(i).segment(cb, cc).transpose() / d);
+      // (U/D) wᵀ, not U (w/D)ᵀ: an outer product evaluates an expression operand into a temporary,
+      // which is on the heap when it has dynamic size; the fixed-size 6-vector stays on the stack.
+      const Vector6<Scalar> u_over_d = u_vec / d;
+      a_i.noalias() -= u_over_d * w_.col(i).segment(cb, cc).transpose();
       for (int c = cb; c < cb + cc; ++c)
         energy_[i][c] += dot(ws_.c[i], Force<Scalar>::fromVector(a_i.col(c - cb))) + w_(c, i) * ws_.u[i] / d;
     }

@@ -1,0 +1,13 @@
+#pragma once
+// Loading the robot for the commands (defined in solve.cpp).
+
+#include <string>
+
+#include "vereshchagin/model/model.hpp"
+
+namespace vereshchagin::cli {
+
+/// Loads a URDF file; every failure is an InputError whose message starts with the file's path.
+Model<double> loadRobot(const std::string& path, bool allow_nonphysical_inertia);
+
+}  // namespace vereshchagin::cli

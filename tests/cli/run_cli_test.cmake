@@ -1,0 +1,122 @@
+# Runs the vereshchagin program once and checks what it did (cmake -P; needs CMake >= 3.19 for
+# string(JSON)). Lists are separated by '|' (not ';', which add_test would split).
+#
+#   -DCLI=<program>                 the built program
+#   -DARGS=a|b|c                    its arguments
+#   -DINPUT=<file>                  optional: standard input
+#   -DEXPECT_EXIT=<n>               expected exit status
+#   -DSTDOUT_HAS=s1|s2              substrings stdout must contain
+#   -DSTDERR_HAS=s1|s2              substrings stderr must contain
+#   -DSTDERR_ONE_LINE=ON            stderr must be exactly one line (the bad-input contract)
+#   -DSTDOUT_EMPTY=ON               nothing on stdout (nothing is printed for bad input)
+#   -DJSON_CHECKS=c1|c2             checks on stdout parsed as JSON; each "<path> <op> <value>" with
+#                                   <path> = member/index names separated by '.' ("singularity.rank",
+#                                   "qdd.0", "." for the document) and <op> one of
+#                                     =     equal (as text: strings, integers, true/false)
+#                                     #     the array/object has <value> elements
+#                                     in    a number within "lo,hi" (inclusive)
+#                                     keys  the object's member names are exactly "k1,k2,..." (in any
+#                                           order: CMake's JSON reader sorts members)
+
+cmake_minimum_required(VERSION 3.19)
+
+function(fail message)
+  message(FATAL_ERROR "${message}\n--- command: ${CLI} ${args_text}\n--- exit status: ${rc}\n"
+                      "--- stdout:\n${out}\n--- stderr:\n${err}")
+endfunction()
+
+string(REPLACE "|" ";" args "${ARGS}")
+string(REPLACE "|" " " args_text "${ARGS}")
+set(input_option "")
+if(DEFINED INPUT AND NOT INPUT STREQUAL "")
+  set(input_option INPUT_FILE "${INPUT}")
+endif()
+execute_process(COMMAND "${CLI}" ${args} ${input_option}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+
+if(NOT rc STREQUAL "${EXPECT_EXIT}")
+  fail("expected exit status ${EXPECT_EXIT}, got ${rc}")
+endif()
+
+foreach(stream stdout stderr)
+  string(TOUPPER "${stream}" upper)
+  if(stream STREQUAL "stdout")
+    set(text "${out}")
+  else()
+    set(text "${err}")
+  endif()
+  if(DEFINED ${upper}_HAS AND NOT ${upper}_HAS STREQUAL "")
+    string(REPLACE "|" ";" wanted "${${upper}_HAS}")
+    foreach(w IN LISTS wanted)
+      string(FIND "${text}" "${w}" at)
+      if(at EQUAL -1)
+        fail("${stream} does not contain \"${w}\"")
+      endif()
+    endforeach()
+  endif()
+endforeach()
+
+if(STDERR_ONE_LINE)
+  string(REGEX MATCHALL "\n" newlines "${err}")
+  list(LENGTH newlines count)
+  string(LENGTH "${err}" length)
+  string(REGEX MATCH "\n$" ends_with_newline "${err}")
+  if(NOT count EQUAL 1 OR NOT ends_with_newline)
+    fail("stderr should be exactly one line, got ${count} line breaks")
+  endif()
+endif()
+if(STDOUT_EMPTY AND NOT out STREQUAL "")
+  fail("stdout should be empty")
+endif()
+
+if(DEFINED JSON_CHECKS AND NOT JSON_CHECKS STREQUAL "")
+  string(REPLACE "|" ";" checks "${JSON_CHECKS}")
+  foreach(check IN LISTS checks)
+    if(NOT check MATCHES "^([^ ]+) (=|#|in|keys) (.*)$")
+      fail("malformed check \"${check}\"")
+    endif()
+    set(path "${CMAKE_MATCH_1}")
+    set(op "${CMAKE_MATCH_2}")
+    set(expected "${CMAKE_MATCH_3}")
+    if(path STREQUAL ".")
+      set(components "")
+    else()
+      string(REPLACE "." ";" components "${path}")
+    endif()
+    if(op STREQUAL "#")
+      string(JSON actual ERROR_VARIABLE json_error LENGTH "${out}" ${components})
+    elseif(op STREQUAL "keys")
+      string(JSON count ERROR_VARIABLE json_error LENGTH "${out}" ${components})
+      set(actual "")
+      if(NOT json_error)
+        if(count GREATER 0)
+          math(EXPR last "${count} - 1")
+          foreach(i RANGE ${last})
+            string(JSON name MEMBER "${out}" ${components} ${i})
+            list(APPEND actual "${name}")
+          endforeach()
+        endif()
+        list(SORT actual)
+        string(REPLACE ";" "," actual "${actual}")
+        string(REPLACE "," ";" sorted_expected "${expected}")
+        list(SORT sorted_expected)
+        string(REPLACE ";" "," expected "${sorted_expected}")
+      endif()
+    else()
+      string(JSON actual ERROR_VARIABLE json_error GET "${out}" ${components})
+    endif()
+    if(json_error)
+      fail("check \"${check}\": ${json_error}")
+    endif()
+    if(op STREQUAL "in")
+      string(REPLACE "," ";" range "${expected}")
+      list(GET range 0 lo)
+      list(GET range 1 hi)
+      if(NOT actual MATCHES "^[-+0-9.eE]+$" OR actual LESS lo OR actual GREATER hi)
+        fail("check \"${check}\": got ${actual}")
+      endif()
+    elseif(NOT actual STREQUAL expected)
+      fail("check \"${check}\": got \"${actual}\"")
+    endif()
+  endforeach()
+endif()
