@@ -73,12 +73,13 @@ class RigidBodyInertia {
 
   /// True when this is a real body: finite numbers, positive mass, and a symmetric, positive-definite
   /// I_c whose principal moments satisfy the triangle inequality (each ≤ the sum of the other two).
-  /// `relative_tolerance` allows for rounding in published data (relative to the largest moment).
-  bool isPhysicallyValid(const Scalar& relative_tolerance = Scalar(1e-9)) const {
+  /// `relative_tolerance` allows for rounding in published data and in our own sums and transforms
+  /// (relative to the largest moment); the default is 1e-9, or 100 ε for scalars coarser than that.
+  bool isPhysicallyValid(const Scalar& relative_tolerance = defaultValidityTolerance()) const {
     return whyNotPhysicallyValid(relative_tolerance) == nullptr;
   }
   /// nullptr when physically valid, otherwise a short reason for error messages.
-  const char* whyNotPhysicallyValid(const Scalar& relative_tolerance = Scalar(1e-9)) const {
+  const char* whyNotPhysicallyValid(const Scalar& relative_tolerance = defaultValidityTolerance()) const {
     using std::abs;
     using std::isfinite;
     if (!isfinite(mass_) || !com_.allFinite() || !inertia_com_.allFinite()) return "non-finite value";
@@ -92,6 +93,11 @@ class RigidBodyInertia {
     if (moments(2) > moments(0) + moments(1) + relative_tolerance * moments(2))
       return "principal moments violate the triangle inequality";
     return nullptr;
+  }
+
+  static Scalar defaultValidityTolerance() {
+    const Scalar rounding = Scalar(100) * Eigen::NumTraits<Scalar>::epsilon();
+    return rounding > Scalar(1e-9) ? rounding : Scalar(1e-9);
   }
 
   template <typename NewScalar>
