@@ -1,0 +1,83 @@
+// A plain driver for profilers (valgrind --tool=callgrind, perf): the KUKA LWR row of
+// vereshchagin_bench_kuka, the same -O3 code plus -g, without Google Benchmark's machinery.
+//
+//   vereshchagin_profile_kuka <svd|ldlt|rrqr|aba> <m: 0..6> <regular|stretched> <calls>
+//
+// The solver is constructed and warmed up first; then `calls` solves run inside solveMany(), which is
+// never inlined, so that `callgrind --toggle-collect='*solveMany*'` measures exactly the solves.
+// benchmarks/profile_kuka.sh runs it under callgrind for the Svd and LdltRankOne policies.
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "bench_support.hpp"
+#include "vereshchagin/io/urdf.hpp"
+
+using namespace vbench;
+
+namespace {
+
+template <typename Policy>
+__attribute__((noinline)) double solveMany(HybridDynamics<double, Policy>& solver, const std::vector<State>& states,
+                                           const AccelerationConstraints<double>& task, const LinkWrenches<double>& none,
+                                           long calls) {
+  double sum = 0.0;
+  for (long c = 0; c < calls; ++c) {
+    const State& s = states[static_cast<std::size_t>(c % kStates)];
+    solver.compute(s.q, s.qd, s.tau, gravity(), none, task);
+    sum += solver.jointAccelerations()[6];
+  }
+  return sum;
+}
+
+__attribute__((noinline)) double abaMany(const Model<double>& model, Workspace<double>& ws,
+                                         const std::vector<State>& states, Eigen::VectorXd& qdd, long calls) {
+  double sum = 0.0;
+  for (long c = 0; c < calls; ++c) {
+    const State& s = states[static_cast<std::size_t>(c % kStates)];
+    aba(model, ws, s.q, s.qd, s.tau, gravity(), qdd);
+    sum += qdd[6];
+  }
+  return sum;
+}
+
+template <typename Policy>
+int run(const Model<double>& model, const std::vector<State>& states, int m, long calls) {
+  const AccelerationConstraints<double> task = tipConstraints(model, m);
+  HybridDynamics<double, Policy> solver(model, m);
+  const LinkWrenches<double> none;
+  solveMany(solver, states, task, none, 100);  // warm-up (collected too: 100 calls, negligible)
+  const double sum = solveMany(solver, states, task, none, calls);
+  std::printf("%ld calls, m = %d, rank %d, checksum %.6g\n", calls, m, m > 0 ? solver.policy().rank() : 0, sum);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 5) {
+    std::fprintf(stderr, "usage: %s <svd|ldlt|rrqr|aba> <m: 0..6> <regular|stretched> <calls>\n", argv[0]);
+    return 2;
+  }
+  const std::string policy = argv[1];
+  const int m = std::atoi(argv[2]);
+  const bool stretched = std::strcmp(argv[3], "stretched") == 0;
+  const long calls = std::atol(argv[4]);
+  if (m < 0 || m > 6 || calls <= 0) return 2;
+  const Model<double> model = loadUrdfFile(std::string(VERESHCHAGIN_SOURCE_DIR) + "/robots/kuka_lwr.urdf");
+  const std::vector<State> states = kukaStates(stretched);
+  if (policy == "svd") return run<Svd<double>>(model, states, m, calls);
+  if (policy == "ldlt") return run<LdltRankOne<double>>(model, states, m, calls);
+  if (policy == "rrqr") return run<Rrqr<double>>(model, states, m, calls);
+  if (policy == "aba") {
+    Workspace<double> ws(model);
+    Eigen::VectorXd qdd(7);
+    abaMany(model, ws, states, qdd, 100);
+    std::printf("%ld calls of aba, checksum %.6g\n", calls, abaMany(model, ws, states, qdd, calls));
+    return 0;
+  }
+  std::fprintf(stderr, "unknown policy '%s'\n", policy.c_str());
+  return 2;
+}
