@@ -18,7 +18,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
 
 #include "vereshchagin/spatial/types.hpp"
 
@@ -79,9 +79,10 @@ class CouplingCommon {
     dense_.setZero(m, m);
     projected_.setZero(m, m);
     ldlt_ = Eigen::LDLT<MatrixX<Scalar>>(m);
-    eigen_ = Eigen::SelfAdjointEigenSolver<MatrixX<Scalar>>(m);
+    eigen_ = Eigen::JacobiSVD<MatrixX<Scalar>>(m, m, Eigen::ComputeFullV);
     rhs_.setZero(m);
     col_.setZero(m);
+    work_.setZero(m);
     rank_ = m;
   }
   void resetCommon() {
@@ -151,11 +152,13 @@ class CouplingCommon {
       const Scalar nln = n.col(a).dot(col_);
       projected_.noalias() -= col_ * n.col(a).transpose();
       projected_.noalias() -= n.col(a) * col_.transpose();
-      projected_.noalias() += (nln + c) * (n.col(a) * n.col(a).transpose());
-      for (int b = 0; b < a; ++b) {
-        const Scalar nlm = n.col(b).dot(col_);
-        projected_.noalias() += nlm * (n.col(a) * n.col(b).transpose() + n.col(b) * n.col(a).transpose());
-      }
+      // + (nln + c) N_a N_aᵀ + Σ_{b<a} (N_bᵀ L N_a)(N_a N_bᵀ + N_b N_aᵀ) = N_a vᵀ + v N_aᵀ with
+      // v = (nln + c)/2 N_a + Σ_{b<a} (N_bᵀ L N_a) N_b: two plain outer products. (A scaled or summed
+      // outer product is evaluated into a heap temporary by Eigen.)
+      work_ = ((nln + c) / Scalar(2)) * n.col(a);
+      for (int b = 0; b < a; ++b) work_ += n.col(b).dot(col_) * n.col(b);
+      projected_.noalias() += n.col(a) * work_.transpose();
+      projected_.noalias() += work_ * n.col(a).transpose();
     }
     ldlt_.compute(projected_);
     col_ = r;
@@ -170,17 +173,20 @@ class CouplingCommon {
   template <typename R, typename Nu>
   void dampedSolve(const Eigen::MatrixBase<R>& r, Eigen::MatrixBase<Nu>& nu) {
     projected_ = scale_.cwiseInverse().asDiagonal() * dense_ * scale_.cwiseInverse().asDiagonal();
+    // L̃ is symmetric positive semi-definite, so its SVD is its eigendecomposition (V = eigenvectors,
+    // σ = λ). JacobiSVD of a square matrix runs in preallocated storage; SelfAdjointEigenSolver does
+    // not (forming its eigenvectors allocates a Householder workspace on every compute()).
     eigen_.compute(projected_);
-    const auto& lambda = eigen_.eigenvalues();
+    const auto& lambda = eigen_.singularValues();
     const Scalar mu = thresholds_.near_singular * (m_ > 0 ? lambda.maxCoeff() : Scalar(0));
     rhs_ = r.cwiseQuotient(scale_);
-    col_.noalias() = eigen_.eigenvectors().transpose() * rhs_;
+    col_.noalias() = eigen_.matrixV().transpose() * rhs_;
     for (int k = 0; k < m_; ++k) {
       const Scalar l = lambda[k] > Scalar(0) ? lambda[k] : Scalar(0);
       const Scalar denominator = l * l + mu * mu;
       col_[k] = denominator > Scalar(0) ? col_[k] * l / denominator : Scalar(0);
     }
-    nu.noalias() = eigen_.eigenvectors() * col_;
+    nu.noalias() = eigen_.matrixV() * col_;
     nu.array() /= scale_.array();
   }
 
@@ -189,10 +195,10 @@ class CouplingCommon {
   int rank_ = 0;
   bool weak_row_ = false;
   CouplingStatus status_ = CouplingStatus::FullRank;
-  VectorX<Scalar> diag_, scale_, rhs_, col_;
+  VectorX<Scalar> diag_, scale_, rhs_, col_, work_;
   MatrixX<Scalar> null_, dense_, projected_;
   Eigen::LDLT<MatrixX<Scalar>> ldlt_;
-  Eigen::SelfAdjointEigenSolver<MatrixX<Scalar>> eigen_;
+  Eigen::JacobiSVD<MatrixX<Scalar>> eigen_;  // of the unit-scaled L, for the damped solve
 };
 
 }  // namespace detail
