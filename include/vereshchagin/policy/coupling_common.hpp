@@ -79,7 +79,7 @@ class CouplingCommon {
     dense_.setZero(m, m);
     projected_.setZero(m, m);
     ldlt_ = Eigen::LDLT<MatrixX<Scalar>>(m);
-    eigen_ = Eigen::JacobiSVD<MatrixX<Scalar>>(m, m, Eigen::ComputeFullV);
+    scaled_svd_ = Eigen::JacobiSVD<MatrixX<Scalar>>(m, m, Eigen::ComputeFullV);
     rhs_.setZero(m);
     col_.setZero(m);
     work_.setZero(m);
@@ -176,17 +176,17 @@ class CouplingCommon {
     // L̃ is symmetric positive semi-definite, so its SVD is its eigendecomposition (V = eigenvectors,
     // σ = λ). JacobiSVD of a square matrix runs in preallocated storage; SelfAdjointEigenSolver does
     // not (forming its eigenvectors allocates a Householder workspace on every compute()).
-    eigen_.compute(projected_);
-    const auto& lambda = eigen_.singularValues();
+    scaled_svd_.compute(projected_);
+    const auto& lambda = scaled_svd_.singularValues();
     const Scalar mu = thresholds_.near_singular * (m_ > 0 ? lambda.maxCoeff() : Scalar(0));
     rhs_ = r.cwiseQuotient(scale_);
-    col_.noalias() = eigen_.matrixV().transpose() * rhs_;
+    col_.noalias() = scaled_svd_.matrixV().transpose() * rhs_;
     for (int k = 0; k < m_; ++k) {
       const Scalar l = lambda[k] > Scalar(0) ? lambda[k] : Scalar(0);
       const Scalar denominator = l * l + mu * mu;
       col_[k] = denominator > Scalar(0) ? col_[k] * l / denominator : Scalar(0);
     }
-    nu.noalias() = eigen_.matrixV() * col_;
+    nu.noalias() = scaled_svd_.matrixV() * col_;
     nu.array() /= scale_.array();
   }
 
@@ -198,7 +198,7 @@ class CouplingCommon {
   VectorX<Scalar> diag_, scale_, rhs_, col_, work_;
   MatrixX<Scalar> null_, dense_, projected_;
   Eigen::LDLT<MatrixX<Scalar>> ldlt_;
-  Eigen::JacobiSVD<MatrixX<Scalar>> eigen_;  // of the unit-scaled L, for the damped solve
+  Eigen::JacobiSVD<MatrixX<Scalar>> scaled_svd_;  // of the unit-scaled L, for the damped solve
 };
 
 }  // namespace detail
