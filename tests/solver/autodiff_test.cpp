@@ -19,23 +19,7 @@
 #include <Eigen/Core>
 #include <unsupported/Eigen/AutoDiff>
 
-// Eigen 3.4's AutoDiffScalar has no isfinite / isinf / isnan, which the model builder's validation,
-// the solver's input check and Eigen's own decompositions call unqualified. These overloads, found
-// by argument-dependent lookup, test the value part.
-namespace Eigen {
-template <typename D>
-bool isfinite(const AutoDiffScalar<D>& x) {
-  return (std::isfinite)(x.value());
-}
-template <typename D>
-bool isinf(const AutoDiffScalar<D>& x) {
-  return (std::isinf)(x.value());
-}
-template <typename D>
-bool isnan(const AutoDiffScalar<D>& x) {
-  return (std::isnan)(x.value());
-}
-}  // namespace Eigen
+#include "vereshchagin/spatial/autodiff.hpp"  // isfinite & co. for AutoDiffScalar
 
 #include <gtest/gtest.h>
 

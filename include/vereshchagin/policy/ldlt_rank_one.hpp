@@ -29,8 +29,6 @@ class LdltRankOne : public detail::CouplingCommon<ScalarT> {
     pivots_.setZero(m);
     scaled_pivots_.setZero(m);
     z_.setZero(m);
-    tmp_.setZero(m);
-    lost_.assign(m, false);
   }
   void reset() {
     this->resetCommon();
@@ -70,8 +68,8 @@ class LdltRankOne : public detail::CouplingCommon<ScalarT> {
     const Scalar largest = m > 0 ? scaled_pivots_.maxCoeff() : Scalar(0);
     int k = 0;
     for (int j = 0; j < m; ++j) {
-      lost_[j] = !(largest > Scalar(0) && scaled_pivots_[j] > this->thresholds_.lost * largest);
-      if (!lost_[j]) continue;
+      const bool lost = !(largest > Scalar(0) && scaled_pivots_[j] > this->thresholds_.lost * largest);
+      if (!lost) continue;
       // x = F⁻ᵀ e_j: L x = F D e_j D_j-scaled, i.e. zero when D_j is.
       auto x = this->null_.col(k++);
       x.setZero();
@@ -108,8 +106,7 @@ class LdltRankOne : public detail::CouplingCommon<ScalarT> {
  private:
   MatrixX<Scalar> lower_;
   mutable MatrixX<Scalar> scaled_lower_;  // scratch of reconstruct()
-  VectorX<Scalar> pivots_, scaled_pivots_, z_, tmp_;
-  std::vector<bool> lost_;
+  VectorX<Scalar> pivots_, scaled_pivots_, z_;
 };
 
 }  // namespace vereshchagin

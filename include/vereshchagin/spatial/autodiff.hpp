@@ -1,0 +1,25 @@
+#pragma once
+// Opt-in support for Eigen's AutoDiffScalar as the Scalar of vereshchagin (derivatives of dynamics).
+// Include this header before the others when differentiating: Eigen 3.4's AutoDiffScalar has no
+// isfinite / isinf / isnan, which model validation, the solver's input checks and Eigen's own
+// decompositions call unqualified. These overloads, found by argument-dependent lookup, test the
+// value part.
+
+#include <cmath>
+
+#include <unsupported/Eigen/AutoDiff>
+
+namespace Eigen {
+template <typename D>
+bool isfinite(const AutoDiffScalar<D>& x) {
+  return (std::isfinite)(x.value());
+}
+template <typename D>
+bool isinf(const AutoDiffScalar<D>& x) {
+  return (std::isinf)(x.value());
+}
+template <typename D>
+bool isnan(const AutoDiffScalar<D>& x) {
+  return (std::isnan)(x.value());
+}
+}  // namespace Eigen
