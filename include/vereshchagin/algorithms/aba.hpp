@@ -6,6 +6,49 @@
 
 namespace vereshchagin {
 
+namespace detail {
+
+/// ABA's first outward step for body i (needs the velocities): I^A_i = I_i, p^A_i = v_i ×* I_i v_i − f_ext_i.
+template <typename Scalar>
+void initArticulatedBody(const Model<Scalar>& model, Workspace<Scalar>& ws, int i) {
+  ws.inertia_articulated[i].matrix() = model.bodyInertiaMatrix(i);
+  ws.bias_articulated[i] = crossDual(ws.v[i], model.bodyInertia(i) * ws.v[i]) - ws.f_ext[i];
+}
+
+/// ABA's inward step at joint i: U_i = I^A_i S_i, D_i = S_iᵀ U_i + rotor inertia, u_i = τ_i − S_iᵀ p^A_i,
+/// then the parent receives X*(I^A_i − U Uᵀ/D) X⁻¹ and X*(p^A_i + I^a c_i + U u_i/D).
+/// S is one axis in the linear or the angular half, so U is three columns of I^A times the axis.
+template <typename Scalar>
+void articulatedInwardStep(const Model<Scalar>& model, Workspace<Scalar>& ws, int i, const Scalar& tau_i) {
+  const Matrix6<Scalar>& inertia = ws.inertia_articulated[i].matrix();
+  const Vector3<Scalar>& axis = model.jointAxis(i);
+  const bool prismatic = model.jointType(i) == JointType::Prismatic;
+  Vector6<Scalar> u_vec;
+  if (prismatic)
+    u_vec.noalias() = inertia.template leftCols<3>() * axis;
+  else
+    u_vec.noalias() = inertia.template rightCols<3>() * axis;
+  const Force<Scalar>& bias = ws.bias_articulated[i];
+  ws.u_force[i] = Force<Scalar>::fromVector(u_vec);
+  ws.d[i] = axis.dot(prismatic ? u_vec.template head<3>() : u_vec.template tail<3>()) + model.rotorInertia(i);
+  ws.u[i] = tau_i - axis.dot(prismatic ? bias.linear() : bias.angular());
+  const int p = model.parent(i);
+  if (p == kRootBody) return;
+  const Vector6<Scalar> u_over_d = u_vec / ws.d[i];
+  const ArticulatedBodyInertia<Scalar> ia(Matrix6<Scalar>(inertia - u_over_d * u_vec.transpose()));
+  const Force<Scalar> pa = bias + ia * ws.c[i] + Force<Scalar>::fromVector(Vector6<Scalar>(u_over_d * ws.u[i]));
+  ws.inertia_articulated[p] += ia.transformed(ws.x_parent[i]);
+  ws.bias_articulated[p] += ws.x_parent[i] * pa;
+}
+
+/// The base acceleration a_0 = −g seen in body i: purely linear, R_0iᵀ (−g).
+template <typename Scalar>
+Motion<Scalar> baseAccelerationInBody(const Workspace<Scalar>& ws, int i, const Vector3<Scalar>& gravity) {
+  return Motion<Scalar>(-(ws.x_base[i].rotation().transpose() * gravity), Vector3<Scalar>::Zero());
+}
+
+}  // namespace detail
+
 /// q̈ = M⁻¹(τ − C q̇ − G + Σ Jᵀ f_ext). Writes q̈ (dim dof) and the workspace (ws.a holds the true
 /// body accelerations afterwards); allocates nothing.
 template <typename Scalar, typename Derived>
@@ -15,24 +58,8 @@ void aba(const Model<Scalar>& model, Workspace<Scalar>& ws, const ConstVectorRef
   auto& qdd = const_cast<Eigen::MatrixBase<Derived>&>(qdd_out);
   forwardKinematics(model, ws, q, qd);
   gatherExternalWrenches(model, ws, wrenches);
-  for (int i = 0; i < model.dof(); ++i) {
-    const RigidBodyInertia<Scalar>& inertia = model.bodyInertia(i);
-    ws.inertia_articulated[i] = ArticulatedBodyInertia<Scalar>(inertia);
-    ws.bias_articulated[i] = crossDual(ws.v[i], inertia * ws.v[i]) - ws.f_ext[i];
-  }
-  for (int i = model.dof() - 1; i >= 0; --i) {
-    const Motion<Scalar>& s = model.motionSubspace(i);
-    ws.u_force[i] = ws.inertia_articulated[i] * s;
-    ws.d[i] = dot(s, ws.u_force[i]) + model.rotorInertia(i);
-    ws.u[i] = tau[i] - dot(s, ws.bias_articulated[i]);
-    const int p = model.parent(i);
-    if (p == kRootBody) continue;
-    const Vector6<Scalar> u_vec = ws.u_force[i].toVector();
-    ArticulatedBodyInertia<Scalar> ia(Matrix6<Scalar>(ws.inertia_articulated[i].matrix() - u_vec * u_vec.transpose() / ws.d[i]));
-    const Force<Scalar> pa = ws.bias_articulated[i] + ia * ws.c[i] + ws.u_force[i] * (ws.u[i] / ws.d[i]);
-    ws.inertia_articulated[p] += ia.transformed(ws.x_parent[i]);
-    ws.bias_articulated[p] += ws.x_parent[i] * pa;
-  }
+  for (int i = 0; i < model.dof(); ++i) detail::initArticulatedBody(model, ws, i);
+  for (int i = model.dof() - 1; i >= 0; --i) detail::articulatedInwardStep(model, ws, i, tau[i]);
   const Motion<Scalar> a_base(-gravity, Vector3<Scalar>::Zero());
   for (int i = 0; i < model.dof(); ++i) {
     const int p = model.parent(i);
@@ -42,7 +69,7 @@ void aba(const Model<Scalar>& model, Workspace<Scalar>& ws, const ConstVectorRef
     ws.a[i] = a_in + model.motionSubspace(i) * qdd[i];
   }
   // Remove gravity so that ws.a holds true accelerations, as forwardKinematics does.
-  for (int i = 0; i < model.dof(); ++i) ws.a[i] -= ws.x_base[i].applyInverse(a_base);
+  for (int i = 0; i < model.dof(); ++i) ws.a[i] -= detail::baseAccelerationInBody(ws, i, gravity);
 }
 
 /// aba without external wrenches.

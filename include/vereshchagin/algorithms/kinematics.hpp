@@ -10,7 +10,7 @@ namespace vereshchagin {
 template <typename Scalar>
 void forwardKinematics(const Model<Scalar>& model, Workspace<Scalar>& ws, const ConstVectorRef<Scalar>& q) {
   for (int i = 0; i < model.dof(); ++i) {
-    ws.x_parent[i] = model.treePlacement(i) * jointMotion(model.jointType(i), model.jointAxis(i), q[i]);
+    ws.x_parent[i] = displacedPlacement(model.treePlacement(i), model.jointType(i), model.jointAxis(i), q[i]);
     const int p = model.parent(i);
     ws.x_base[i] = p == kRootBody ? ws.x_parent[i] : ws.x_base[p] * ws.x_parent[i];
   }

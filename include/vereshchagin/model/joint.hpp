@@ -70,4 +70,15 @@ Transform<Scalar> jointMotion(JointType type, const Vector3<Scalar>& axis, const
   return Transform<Scalar>();
 }
 
+/// placement * jointMotion(type, axis, q) without the multiplications by zero or identity: the pose of
+/// a body in its parent at q, given the pose at q = 0.
+template <typename Scalar>
+Transform<Scalar> displacedPlacement(const Transform<Scalar>& placement, JointType type, const Vector3<Scalar>& axis,
+                                     const Scalar& q) {
+  if (type == JointType::Prismatic)
+    return Transform<Scalar>(placement.rotation(), placement.translation() + placement.rotation() * (axis * q));
+  if (isRotational(type)) return Transform<Scalar>(placement.rotation() * rotationAxisAngle(axis, q), placement.translation());
+  return placement;
+}
+
 }  // namespace vereshchagin

@@ -39,6 +39,9 @@ class Model {
   const Transform<Scalar>& treePlacement(int body) const { return tree_placement_[body]; }
   /// Composite inertia of the body (all links merged into it), in the body frame.
   const RigidBodyInertia<Scalar>& bodyInertia(int body) const { return body_inertia_[body]; }
+  /// The same inertia as its 6×6 matrix, formed once when the model is built (the articulated
+  /// sweeps start from it on every call).
+  const Matrix6<Scalar>& bodyInertiaMatrix(int body) const { return body_inertia_matrix_[body]; }
   Scalar rotorInertia(int body) const { return rotor_inertia_[body]; }
   const JointLimits<Scalar>& jointLimits(int body) const { return joints_[body_joint_[body]].limits; }
   const std::string& jointName(int body) const { return joints_[body_joint_[body]].name; }
@@ -137,6 +140,7 @@ class Model {
   std::vector<Motion<Scalar>> motion_subspace_;
   std::vector<Transform<Scalar>> tree_placement_;
   std::vector<RigidBodyInertia<Scalar>> body_inertia_;
+  std::vector<Matrix6<Scalar>> body_inertia_matrix_;
   std::vector<Scalar> rotor_inertia_;
 };
 

@@ -229,6 +229,7 @@ Model<Scalar> ModelBuilder<Scalar>::build(const BuildOptions& options) const {
     const int b = m.link_body_[nl];
     if (b != kRootBody) m.body_inertia_[b] += m.links_[nl].inertia.transformed(m.link_placement_[nl]);
   }
+  for (const auto& inertia : m.body_inertia_) m.body_inertia_matrix_.push_back(inertia.matrix());
 
   // A joint that moves no mass makes the mass matrix singular (D = 0 in the articulated sweep).
   if (options.require_physical_inertia) {

@@ -19,7 +19,7 @@
 #include <algorithm>
 #include <vector>
 
-#include "vereshchagin/algorithms/external_wrench.hpp"
+#include "vereshchagin/algorithms/aba.hpp"
 #include "vereshchagin/algorithms/kinematics.hpp"
 #include "vereshchagin/policy/policy_contract.hpp"
 #include "vereshchagin/solver/acceleration_constraint.hpp"
@@ -93,14 +93,10 @@ class HybridDynamics {
     forwardKinematics(model_, ws_, q, qd);
     gatherExternalWrenches(model_, ws_, wrenches);
     layoutColumns(constraints);
-    loadConstraints(constraints, a_base);
+    loadConstraints(constraints, gravity);
 
     // Outward: rigid-body inertias and bias forces.
-    for (int i = 0; i < n; ++i) {
-      const RigidBodyInertia<Scalar>& inertia = model_.bodyInertia(i);
-      ws_.inertia_articulated[i] = ArticulatedBodyInertia<Scalar>(inertia);
-      ws_.bias_articulated[i] = crossDual(ws_.v[i], inertia * ws_.v[i]) - ws_.f_ext[i];
-    }
+    for (int i = 0; i < n; ++i) detail::initArticulatedBody(model_, ws_, i);
     // Inward: articulated inertias, unit constraint forces, coupling matrix and acceleration energy.
     if (m_ > 0) policy_.reset();
     for (int i = n - 1; i >= 0; --i) inwardStep(i, tau);
@@ -120,7 +116,7 @@ class HybridDynamics {
       qdd_[i] = (ws_.u[i] - dot(a_in, ws_.u_force[i]) - constraint_term) / ws_.d[i];
       acc_[i] = a_in + model_.motionSubspace(i) * qdd_[i];
     }
-    for (int i = 0; i < n; ++i) acc_[i] -= ws_.x_base[i].applyInverse(a_base);  // true accelerations
+    for (int i = 0; i < n; ++i) acc_[i] -= detail::baseAccelerationInBody(ws_, i, gravity);  // true accelerations
     finishOutputs(constraints);
     return status_ = SolveStatus::Success;
   }
@@ -231,7 +227,7 @@ class HybridDynamics {
   }
 
   // Constraint columns in body coordinates, and b' = b + gravity and classical corrections.
-  void loadConstraints(const AccelerationConstraints<Scalar>& constraints, const Motion<Scalar>& a_base) {
+  void loadConstraints(const AccelerationConstraints<Scalar>& constraints, const Vector3<Scalar>& gravity) {
     const int n = model_.dof();
     for (int i = 0; i < n; ++i) {
       unit_forces_[i].middleCols(col_begin_[i], col_end_[i] - col_begin_[i]).setZero();
@@ -239,71 +235,70 @@ class HybridDynamics {
     }
     base_unit_forces_.setZero();
     base_energy_.setZero();
-    for (int c = 0; c < m_; ++c) {
-      const auto& set = constraints[set_of_column_[c]];
-      const int row = column_user_[c] - set_offset_[set_of_column_[c]];
-      directions_.col(column_user_[c]) = set.directions.col(row);
+    int c = 0;  // internal column
+    for (int k : set_order_) {
+      const auto& set = constraints[k];
+      const int body = model_.linkBody(set.link);
       const Transform<Scalar> x = frameInBody(model_, ws_, set.link, set.frame);
-      const Force<Scalar> a_f = Force<Scalar>::fromVector(set.directions.col(row));
-      const Force<Scalar> a_body = x * a_f;
-      Scalar b = set.acceleration_energy[row];
-      const int body = column_body_[c];
-      if (set.kind == AccelerationKind::Classical && body != kRootBody) {
-        const Motion<Scalar> v = x.applyInverse(ws_.v[body]);
-        b -= a_f.linear().dot(v.angular().cross(v.linear()));
+      const Motion<Scalar> v = body == kRootBody ? Motion<Scalar>() : x.applyInverse(ws_.v[body]);
+      const Vector3<Scalar> classical = v.angular().cross(v.linear());
+      // The base acceleration −g in the body: cancels the gravity the inward sweep puts into e.
+      const Motion<Scalar> a_base = body == kRootBody ? Motion<Scalar>(-gravity, Vector3<Scalar>::Zero())
+                                                      : detail::baseAccelerationInBody(ws_, body, gravity);
+      for (int row = 0; row < set.directions.cols(); ++row, ++c) {
+        directions_.col(column_user_[c]) = set.directions.col(row);
+        const Force<Scalar> a_f = Force<Scalar>::fromVector(set.directions.col(row));
+        const Force<Scalar> a_body = x * a_f;
+        Scalar b = set.acceleration_energy[row] + dot(a_base, a_body);
+        if (set.kind == AccelerationKind::Classical) b -= a_f.linear().dot(classical);
+        columns_body_.col(c) = a_body.toVector();
+        // Rigid with the base (body −1): Aᵀ a = 0 always; L has a zero row, and r = −b is what is left.
+        (body == kRootBody ? base_unit_forces_ : unit_forces_[body]).col(c) = a_body.toVector();
+        b_spatial_[c] = b;
       }
-      columns_body_.col(c) = a_body.toVector();
-      if (body == kRootBody) {  // rigid with the base: Aᵀ a = 0 always; L has a zero row here
-        base_unit_forces_.col(c) = a_body.toVector();
-        b += dot(a_base, a_body);  // cancels the base term, leaving r = −b
-      } else {
-        unit_forces_[body].col(c) = a_body.toVector();
-        b += dot(ws_.x_base[body].applyInverse(a_base), a_body);
-      }
-      b_spatial_[c] = b;
     }
   }
 
   void inwardStep(int i, const ConstVectorRef<Scalar>& tau) {
-    const Motion<Scalar>& s = model_.motionSubspace(i);
-    ws_.u_force[i] = ws_.inertia_articulated[i] * s;
-    ws_.d[i] = dot(s, ws_.u_force[i]) + model_.rotorInertia(i);
-    ws_.u[i] = tau[i] - dot(s, ws_.bias_articulated[i]);
-    const Scalar d = ws_.d[i];
+    detail::articulatedInwardStep(model_, ws_, i, tau[i]);
     const int cb = col_begin_[i], cc = col_end_[i] - col_begin_[i];
-    auto a_i = unit_forces_[i].middleCols(cb, cc);
-    for (int c = cb; c < cb + cc; ++c) w_(c, i) = dot(s, Force<Scalar>::fromVector(unit_forces_[i].col(c)));
-    if (cc > 0) {
-      w_scratch_.segment(cb, cc) = w_.col(i).segment(cb, cc);
-      policy_.addRankOne(w_scratch_, d, cb, cc);
-    }
+    if (cc == 0) return;
+    // w_i = A_iᵀ S_i: S is one axis, in the linear half of a prismatic joint, else the angular half.
+    const Vector3<Scalar>& axis = model_.jointAxis(i);
+    const int half = model_.jointType(i) == JointType::Prismatic ? 0 : 3;
+    Matrix6X<Scalar>& a_i = unit_forces_[i];
+    for (int c = cb; c < cb + cc; ++c) w_(c, i) = axis.dot(a_i.col(c).template segment<3>(half));
+    w_scratch_.segment(cb, cc) = w_.col(i).segment(cb, cc);
+    policy_.addRankOne(w_scratch_, ws_.d[i], cb, cc);
+    // A^a = A − (U/D) wᵀ, the energy the subtree's constraints see through this joint, and both
+    // handed to the parent (columns transformed as forces, X* A^a).
     const int p = model_.parent(i);
-    const Vector6<Scalar> u_vec = ws_.u_force[i].toVector();
-    // A^a = A − U wᵀ / D, and the energy the subtree's constraints see through this joint.
-    if (cc > 0) {
-      // (U/D) wᵀ, not U (w/D)ᵀ: an outer product evaluates an expression operand into a temporary,
-      // which is on the heap when it has dynamic size; the fixed-size 6-vector stays on the stack.
-      const Vector6<Scalar> u_over_d = u_vec / d;
-      a_i.noalias() -= u_over_d * w_.col(i).segment(cb, cc).transpose();
-      for (int c = cb; c < cb + cc; ++c)
-        energy_[i][c] += dot(ws_.c[i], Force<Scalar>::fromVector(a_i.col(c - cb))) + w_(c, i) * ws_.u[i] / d;
-    }
-    ArticulatedBodyInertia<Scalar> ia(Matrix6<Scalar>(ws_.inertia_articulated[i].matrix() - u_vec * u_vec.transpose() / d));
-    const Force<Scalar> pa = ws_.bias_articulated[i] + ia * ws_.c[i] + ws_.u_force[i] * (ws_.u[i] / d);
-    const Transform<Scalar>& x = ws_.x_parent[i];
+    const Vector6<Scalar> u_over_d = ws_.u_force[i].toVector() / ws_.d[i];
+    const Scalar u_scaled = ws_.u[i] / ws_.d[i];
+    const Motion<Scalar>& c_i = ws_.c[i];
+    const Matrix3<Scalar>& r = ws_.x_parent[i].rotation();
+    const Vector3<Scalar>& pos = ws_.x_parent[i].translation();
     Matrix6X<Scalar>& a_parent = p == kRootBody ? base_unit_forces_ : unit_forces_[p];
     VectorX<Scalar>& e_parent = p == kRootBody ? base_energy_ : energy_[p];
     for (int c = cb; c < cb + cc; ++c) {
-      a_parent.col(c) += (x * Force<Scalar>::fromVector(a_i.col(c - cb))).toVector();
-      e_parent[c] += energy_[i][c];
+      auto column = a_i.col(c);
+      column -= u_over_d * w_(c, i);
+      const Scalar e = energy_[i][c] + c_i.linear().dot(column.template head<3>()) +
+                       c_i.angular().dot(column.template tail<3>()) + w_(c, i) * u_scaled;
+      energy_[i][c] = e;
+      e_parent[c] += e;
+      const Vector3<Scalar> linear = r * column.template head<3>();
+      a_parent.col(c).template head<3>() += linear;
+      a_parent.col(c).template tail<3>() += r * column.template tail<3>() + pos.cross(linear);
     }
-    if (p == kRootBody) return;
-    ws_.inertia_articulated[p] += ia.transformed(x);
-    ws_.bias_articulated[p] += x * pa;
   }
 
   void finishOutputs(const AccelerationConstraints<Scalar>& constraints) {
     const int n = model_.dof();
+    if (m_ == 0) {
+      tau_constraint_.setZero();
+      return;
+    }
     for (int c = 0; c < m_; ++c) nu_[column_user_[c]] = nu_internal_[c];
     // Constraint torques: the wrenches −A ν on the bodies, accumulated inward and projected on S.
     for (int i = 0; i < n; ++i) body_constraint_force_[i] = Force<Scalar>();
@@ -315,12 +310,13 @@ class HybridDynamics {
       const int p = model_.parent(i);
       if (p != kRootBody) body_constraint_force_[p] += ws_.x_parent[i] * body_constraint_force_[i];
     }
-    // Residuals of the rows as written.
-    for (int c = 0; c < m_; ++c) {
-      const auto& set = constraints[set_of_column_[c]];
-      const int row = column_user_[c] - set_offset_[set_of_column_[c]];
+    // Residuals of the rows as written (one link acceleration per set).
+    for (int k = 0; k < static_cast<int>(constraints.size()); ++k) {
+      const auto& set = constraints[k];
       const Motion<Scalar> a = linkAcceleration(set.link, set.frame, set.kind);
-      unmet_[column_user_[c]] = dot(a, Force<Scalar>::fromVector(set.directions.col(row))) - set.acceleration_energy[row];
+      for (int row = 0; row < set.directions.cols(); ++row)
+        unmet_[set_offset_[k] + row] =
+            dot(a, Force<Scalar>::fromVector(set.directions.col(row))) - set.acceleration_energy[row];
     }
   }
 

@@ -36,19 +36,41 @@ class ArticulatedBodyInertia {
 
   /// Re-expresses an inertia given in frame B in frame A: I_A = X*_AB I_B X_BA, computed by blocks.
   /// With I_B = [M H; Hᵀ J] rotated into A's axes (M' = R M Rᵀ, ...) and P = [p]×:
-  /// I_A = [M', H' − M'P; PM' + H'ᵀ, J' + PH' − H'ᵀP − PM'P].
+  /// I_A = [M', K; Kᵀ, J' + PH' − H'ᵀP − PM'P] with K = H' − M'P.
+  /// The bottom-right block is written as J' + Z + Zᵀ with Z = P (H' − ½ M'P), because PM'P is
+  /// symmetric and (PH')ᵀ = −H'ᵀP: two skew products instead of four, and symmetry by construction.
+  /// This is the hottest operation of ABA and the solver (once per joint per call).
   ArticulatedBodyInertia transformed(const Transform<Scalar>& x_ab) const {
+    // Plain loops over 3×3 arrays: at this size they compile to far fewer instructions than
+    // Eigen's expression temporaries (measured with callgrind, about 2× fewer).
     const Matrix3<Scalar>& r = x_ab.rotation();
-    const Matrix3<Scalar> m = r * matrix_.template topLeftCorner<3, 3>() * r.transpose();
-    const Matrix3<Scalar> h = r * matrix_.template topRightCorner<3, 3>() * r.transpose();
-    const Matrix3<Scalar> j = r * matrix_.template bottomRightCorner<3, 3>() * r.transpose();
-    const Matrix3<Scalar> p = skew(x_ab.translation());
-    const Matrix3<Scalar> top_right = h - m * p;
+    const Vector3<Scalar>& p = x_ab.translation();
+    Scalar m[3][3], h[3][3], j[3][3];
+    rotateBlock(r, 0, 0, m, true);
+    rotateBlock(r, 0, 3, h, false);
+    rotateBlock(r, 3, 3, j, true);
+    // T = M'P column by column: column k of P is p × e_k.
+    Scalar t[3][3];
+    for (int a = 0; a < 3; ++a) {
+      t[a][0] = m[a][1] * p[2] - m[a][2] * p[1];
+      t[a][1] = m[a][2] * p[0] - m[a][0] * p[2];
+      t[a][2] = m[a][0] * p[1] - m[a][1] * p[0];
+    }
     Matrix6<Scalar> out;
-    out.template topLeftCorner<3, 3>() = m;
-    out.template topRightCorner<3, 3>() = top_right;
-    out.template bottomLeftCorner<3, 3>() = top_right.transpose();
-    out.template bottomRightCorner<3, 3>() = j + p * h - h.transpose() * p - p * m * p;
+    Scalar z[3][3];
+    for (int b = 0; b < 3; ++b) {
+      Scalar w[3];
+      for (int a = 0; a < 3; ++a) {
+        out(a, b) = m[a][b];
+        out(a, 3 + b) = out(3 + b, a) = h[a][b] - t[a][b];
+        w[a] = h[a][b] - Scalar(0.5) * t[a][b];
+      }
+      z[0][b] = p[1] * w[2] - p[2] * w[1];  // column b of P W = p × w
+      z[1][b] = p[2] * w[0] - p[0] * w[2];
+      z[2][b] = p[0] * w[1] - p[1] * w[0];
+    }
+    for (int a = 0; a < 3; ++a)
+      for (int b = a; b < 3; ++b) out(3 + a, 3 + b) = out(3 + b, 3 + a) = j[a][b] + z[a][b] + z[b][a];
     return ArticulatedBodyInertia(out);
   }
 
@@ -58,6 +80,20 @@ class ArticulatedBodyInertia {
   }
 
  private:
+  // out = R B Rᵀ for the 3×3 block B of the matrix at (row, col); only the upper triangle (mirrored)
+  // when B is symmetric.
+  void rotateBlock(const Matrix3<Scalar>& r, int row, int col, Scalar (&out)[3][3], bool symmetric) const {
+    Scalar rb[3][3];
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b)
+        rb[a][b] = r(a, 0) * matrix_(row, col + b) + r(a, 1) * matrix_(row + 1, col + b) + r(a, 2) * matrix_(row + 2, col + b);
+    for (int a = 0; a < 3; ++a)
+      for (int b = symmetric ? a : 0; b < 3; ++b) {
+        out[a][b] = rb[a][0] * r(b, 0) + rb[a][1] * r(b, 1) + rb[a][2] * r(b, 2);
+        if (symmetric) out[b][a] = out[a][b];
+      }
+  }
+
   Matrix6<Scalar> matrix_;
 };
 

@@ -44,13 +44,20 @@ Matrix3<Scalar> rotationZ(const Scalar& angle) {
   return r;
 }
 
-/// Rotation by `angle` about the unit vector `axis` (Rodrigues): R = 1 + sinθ [a]× + (1 − cosθ) [a]×².
+/// Rotation by `angle` about the unit vector `axis` (Rodrigues): R = cosθ 1 + sinθ [a]× + (1 − cosθ) a aᵀ
+/// (the same as 1 + sinθ [a]× + (1 − cosθ) [a]×², since [a]×² = a aᵀ − 1 for a unit axis).
 template <typename Scalar>
 Matrix3<Scalar> rotationAxisAngle(const Vector3<Scalar>& axis, const Scalar& angle) {
   using std::cos;
   using std::sin;
-  const Matrix3<Scalar> k = skew(axis);
-  return Matrix3<Scalar>::Identity() + sin(angle) * k + (Scalar(1) - cos(angle)) * (k * k);
+  const Scalar c = cos(angle), s = sin(angle);
+  const Vector3<Scalar> t = (Scalar(1) - c) * axis;
+  const Vector3<Scalar> sa = s * axis;
+  Matrix3<Scalar> r;
+  r << t.x() * axis.x() + c, t.x() * axis.y() - sa.z(), t.x() * axis.z() + sa.y(),
+       t.y() * axis.x() + sa.z(), t.y() * axis.y() + c, t.y() * axis.z() - sa.x(),
+       t.z() * axis.x() - sa.y(), t.z() * axis.y() + sa.x(), t.z() * axis.z() + c;
+  return r;
 }
 
 /// URDF's roll-pitch-yaw: rotations about the fixed x, y, z axes in that order, R = Rz(yaw) Ry(pitch) Rx(roll).
