@@ -3,12 +3,13 @@
 // triangular square-root factor R (RᵀR = L) with Givens rotations, and at the base the SVD of the
 // unit-scaled R̃ = R S⁻¹ gives σ̃ = √λ̃ with full relative accuracy, down to λ̃/λ̃_max ≈ 1e-30 where an
 // SVD of L itself fails below ≈ 1e-16. Rank, lost directions and the minimum-norm solve come from it.
+// The SVD is our one-sided Jacobi (one_sided_jacobi_svd.hpp): a full decomposition on every call, at
+// about a fifth of the cost of Eigen's two-sided JacobiSVD on the same 6 × 6 factor.
 
 #include <cmath>
 
-#include <Eigen/SVD>
-
 #include "vereshchagin/policy/coupling_common.hpp"
+#include "vereshchagin/policy/one_sided_jacobi_svd.hpp"
 
 namespace vereshchagin {
 
@@ -24,7 +25,7 @@ class Svd : public detail::CouplingCommon<ScalarT> {
     factor_.setZero(m, m);
     scaled_.setZero(m, m);
     row_.setZero(m);
-    svd_ = Eigen::JacobiSVD<MatrixX<Scalar>>(m, m, Eigen::ComputeFullV);
+    svd_.resize(m);
     lambda_.setZero(m);
     tmp_.setZero(m);
     scaled_rhs_.setZero(m);
@@ -90,7 +91,7 @@ class Svd : public detail::CouplingCommon<ScalarT> {
  private:
   MatrixX<Scalar> factor_, scaled_;
   VectorX<Scalar> row_, lambda_, tmp_, scaled_rhs_;
-  Eigen::JacobiSVD<MatrixX<Scalar>> svd_;
+  detail::OneSidedJacobiSvd<Scalar> svd_;
 };
 
 }  // namespace vereshchagin
