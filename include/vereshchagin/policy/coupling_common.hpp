@@ -78,7 +78,9 @@ class CouplingCommon {
     null_.setZero(m, m);
     dense_.setZero(m, m);
     projected_.setZero(m, m);
-    ldlt_ = Eigen::LDLT<MatrixX<Scalar>>(m);
+    // Sizes the LDLT's storage by factoring the identity once: LDLT(m) would leave its stored norm
+    // uninitialised, and copying that into ldlt_ reads an indeterminate value.
+    ldlt_.compute(MatrixX<Scalar>::Identity(m, m));
     scaled_svd_ = Eigen::JacobiSVD<MatrixX<Scalar>>(m, m, Eigen::ComputeFullV);
     rhs_.setZero(m);
     col_.setZero(m);

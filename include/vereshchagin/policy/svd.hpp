@@ -4,7 +4,7 @@
 // unit-scaled R̃ = R S⁻¹ gives σ̃ = √λ̃ with full relative accuracy, down to λ̃/λ̃_max ≈ 1e-30 where an
 // SVD of L itself fails below ≈ 1e-16. Rank, lost directions and the minimum-norm solve come from it.
 // The SVD is our one-sided Jacobi (one_sided_jacobi_svd.hpp): a full decomposition on every call, at
-// about a fifth of the cost of Eigen's two-sided JacobiSVD on the same 6 × 6 factor.
+// about half the cost of Eigen's two-sided JacobiSVD on the same 6 × 6 factor.
 
 #include <cmath>
 
