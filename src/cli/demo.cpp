@@ -1,7 +1,11 @@
-// `vereshchagin demo` (the KUKA LWR walked into its stretched singularity) and `vereshchagin spatial`
-// (a worked Plücker-transform example; also the demo of a build without URDF support).
+// `vereshchagin demo` (the KUKA LWR walked into its stretched singularity, then a two-armed torso — a
+// tree — with both grippers constrained and one arm walked into a singular pose) and
+// `vereshchagin spatial` (a worked Plücker-transform example; also the demo of a build without URDF
+// support).
 
+#include <cmath>
 #include <cstdio>
+#include <stdexcept>
 #include <string>
 
 #include "cli_error.hpp"
@@ -9,7 +13,6 @@
 #include "text_util.hpp"
 #include "vereshchagin/vereshchagin.hpp"
 #ifdef VERESHCHAGIN_HAVE_URDF
-#include "lost_words.hpp"
 #include "vereshchagin/io/urdf.hpp"
 #endif
 
@@ -36,25 +39,39 @@ std::string findRobot(const std::string& name) {
   return "robots/" + name;
 }
 
+Model<double> loadDemoRobot(const std::string& path) {
+  try {
+    return loadUrdfFile(path);
+  } catch (const ModelError& e) {
+    throw InputError(e.what());
+  }
+}
+
+AccelerationConstraint<double> holdStill(int link, int first_row, int rows) {
+  AccelerationConstraint<double> set;
+  set.link = link;
+  set.frame = Frame::LinkBaseAligned;
+  set.kind = AccelerationKind::Spatial;
+  set.directions = Matrix6X<double>::Identity(6, 6).middleCols(first_row, rows);
+  set.acceleration_energy = VectorX<double>::Zero(rows);
+  return set;
+}
+
+/// "angular x" for the lost directions of constraint set `set`, "none" when it lost nothing.
+std::string lostOnSet(const SingularityReport<double>& report, int set) {
+  for (const auto& lost : report.lost_by_set)
+    if (lost.constraint == set) return lost.words;
+  return "none";
+}
+
 // The KUKA LWR holds its tool still (six constraints, b = 0) while the arm is walked from a regular
 // pose into the stretched singularity q = 0: the solver reports the rank dropping from 6 to 3 and
 // which directions of the task are lost, while q̈, ν and the torques stay finite.
-int solverDemo() {
+int kukaDemo() {
   const std::string path = findRobot("kuka_lwr.urdf");
-  const Model<double> model = [&]() {
-    try {
-      return loadUrdfFile(path);
-    } catch (const ModelError& e) {
-      throw InputError(e.what());
-    }
-  }();
+  const Model<double> model = loadDemoRobot(path);
   const int n = model.dof();
-  AccelerationConstraints<double> task(1);
-  task[0].link = model.linkIndex("link_7");
-  task[0].frame = Frame::LinkBaseAligned;
-  task[0].kind = AccelerationKind::Spatial;
-  task[0].directions = Matrix6X<double>::Identity(6, 6);
-  task[0].acceleration_energy = VectorX<double>::Zero(6);
+  const AccelerationConstraints<double> task{holdStill(model.linkIndex("link_7"), 0, 6)};
   HybridDynamics<double, Svd<double>> solver(model, 6);
   const Vector3<double> gravity(0, 0, -9.81);
   VectorX<double> q0(n), qd = VectorX<double>::Zero(n), tau = VectorX<double>::Zero(n);
@@ -71,7 +88,7 @@ int solverDemo() {
     const SingularityReport<double> report = singularityReport(solver, task);
     std::printf("\n  s = %-6g rank %d of 6, %s, condition number %.3g\n", s, report.rank,
                 couplingStatusName(report.status), report.condition_number);
-    std::printf("    lost directions: %s\n", report.rank == 6 ? "none" : basisInWords(lostWrenchBasis(report, 0)).c_str());
+    std::printf("    lost directions: %s\n", lostOnSet(report, 0).c_str());
     printRow("nu", solver.constraintForces());
     printRow("tau_constraint", solver.tauConstraint());
     printRow("qdd", solver.jointAccelerations());
@@ -81,6 +98,54 @@ int solverDemo() {
               "plane of joints 2/4/6, nor turn about the horizontal axis those joints share. Those rows\n"
               "are dropped (never enforced with huge torques); the rest are met exactly.\n"
               "(Condition number: largest / smallest kept singular value of the unit-scaled coupling matrix.)\n");
+  return 0;
+}
+
+// The two-armed torso (a tree: the waist carries both arms) with a constraint set on each gripper:
+// the left one keeps its orientation, the right one holds its position. The left arm is walked into a
+// pose where its waist, shoulder, upper-arm and wrist axes all lie in the chest's y-z plane (shoulder
+// at -90 deg, wrist axis turned parallel to the shoulder axis): the report names the left gripper's set
+// and the one direction it lost, turning about x, while the right gripper's set keeps all its rows.
+int torsoDemo() {
+  const std::string path = findRobot("torso_two_arms.urdf");
+  const Model<double> model = loadDemoRobot(path);
+  const int n = model.dof();
+  const AccelerationConstraints<double> task{holdStill(model.linkIndex("left_tool0"), 3, 3),
+                                             holdStill(model.linkIndex("right_tool0"), 0, 3)};
+  HybridDynamics<double, Svd<double>> solver(model, 6);
+  const Vector3<double> gravity(0, 0, -9.81);
+  const double pi = 3.14159265358979323846;
+  // Joints: waist, left shoulder, upper arm, forearm (prismatic), wrist, then the right arm's four.
+  // The upper-arm joint sits behind a 0.1 rad roll and turns about x, so at atan2(0.8, 0.6) - 0.1 it
+  // has turned the wrist axis onto the shoulder axis (0, 0.6, 0.8).
+  VectorX<double> singular(n), regular(n), qd = VectorX<double>::Zero(n), tau = VectorX<double>::Zero(n);
+  singular << 0.0, -pi / 2, std::atan2(0.8, 0.6) - 0.1, 0.05, 0.4, -0.3, 0.4, 0.08, -0.2;
+  regular << 0.0, 0.3, -0.4, 0.1, 0.3, -0.3, 0.4, 0.08, -0.2;
+
+  std::printf("\n\nTwo-armed torso (%s), a tree of %d joints: waist, then two 4-joint arms.\n", path.c_str(), n);
+  std::printf("Task: two constraint sets, one on each branch tip (frame base_aligned, b = 0, q_dot = 0, tau = 0):\n");
+  std::printf("  [0] left_tool0   keep the gripper's orientation (angular x, y, z)\n");
+  std::printf("  [1] right_tool0  hold the gripper in place (linear x, y, z)\n");
+  std::printf("The left arm is walked from a regular pose (s = 1) into a singular one (s = 0); the rest stays.\n");
+  const double steps[] = {1.0, 0.1, 1e-3, 1e-5, 0.0};
+  for (double s : steps) {
+    const VectorX<double> q = singular + s * (regular - singular);
+    if (solver.compute(q, qd, tau, gravity, {}, task) != SolveStatus::Success)
+      throw std::logic_error("the solver rejected the demo task");
+    const SingularityReport<double> report = singularityReport(solver, task);
+    std::printf("\n  s = %-6g rank %d of 6, %s, condition number %.3g\n", s, report.rank,
+                couplingStatusName(report.status), report.condition_number);
+    for (int k = 0; k < 2; ++k)
+      std::printf("    [%d] %-12s lost: %s\n", k, model.linkName(task[k].link).c_str(), lostOnSet(report, k).c_str());
+    std::printf("    max |nu| %.4g, max |tau_constraint| %.4g, max |unmet| %.3g\n",
+                solver.constraintForces().cwiseAbs().maxCoeff(), solver.tauConstraint().cwiseAbs().maxCoeff(),
+                solver.unmet().cwiseAbs().maxCoeff());
+  }
+  std::printf("\nNear s = 0 turning the left gripper about x is still enforced, at a cost in nu growing like 1/s.\n"
+              "At s = 0 the waist, left shoulder, upper-arm and wrist axes all lie in the chest's y-z plane and\n"
+              "no joint can turn the gripper about x: that row of set [0] is dropped (not enforced; at rest it is\n"
+              "met anyway, see unmet), its other two rows and all of set [1] are enforced. The report names the\n"
+              "set (by its link) and the lost direction in the set's frame.\n");
   return 0;
 }
 #endif
@@ -104,7 +169,8 @@ int spatialCommand() {
 int demoCommand() {
   std::printf("vereshchagin %s demo\n\n", VERESHCHAGIN_VERSION_STRING);
 #ifdef VERESHCHAGIN_HAVE_URDF
-  return solverDemo();
+  const int status = kukaDemo();
+  return status != 0 ? status : torsoDemo();
 #else
   std::printf("(built without URDF support: showing the spatial algebra instead)\n");
   return spatialCommand();

@@ -7,11 +7,8 @@
 
 #include "cli_error.hpp"
 #include "commands.hpp"
-#include "lost_words.hpp"
 #include "robot.hpp"
 #include "task_io.hpp"
-// products.hpp first: hybrid_dynamics.hpp uses dot/crossDual without including it (reported).
-#include "vereshchagin/spatial/products.hpp"
 #include "vereshchagin/diagnostics/singularity_report.hpp"
 #include "vereshchagin/io/urdf.hpp"
 #include "vereshchagin/model/model_edit.hpp"
@@ -96,12 +93,9 @@ void solveWith(const Problem& p, const Task& task, SolveResult& r) {
   for (const auto& d : report.lost_directions)
     s.lost_directions.push_back({d.direction, d.constraint, model.linkName(d.link), frameName(d.frame),
                                  d.wrench.toVector(), axisName(d.wrench.toVector())});
-  for (int k = 0; k < static_cast<int>(p.constraints.size()); ++k) {
-    const Matrix6X<double> basis = lostWrenchBasis(report, k);
-    if (basis.cols() == 0) continue;
-    s.lost_in_words.push_back({k, model.linkName(p.constraints[k].link), frameName(p.constraints[k].frame),
-                               subspaceInWords(basis), basis});
-  }
+  for (const auto& lost : report.lost_by_set)
+    s.lost_in_words.push_back(
+        {lost.constraint, model.linkName(lost.link), frameName(lost.frame), lost.words, lost.axis_aligned, lost.wrenches});
   s.unmet = report.unmet;
   s.rank_by_joint = report.rank_by_joint;
   s.inverse_effective_masses = report.inverse_effective_masses;

@@ -88,11 +88,12 @@ struct SolveResult {
     Vector6<double> wrench;
     std::string in_words;  ///< axisName(wrench): "linear z", or empty when not axis-aligned
   };
-  struct LostOnConstraint {
+  struct LostOnConstraint {  ///< SingularityReport::lost_by_set, with names
     int constraint = 0;
     std::string link, frame;
-    std::string words;  ///< the span of the lost wrenches on that link in words, empty when not axis-aligned
-    MatrixX<double> basis;  ///< orthonormal basis of that span (6 × k)
+    std::string words;  ///< the span of the lost wrenches on that link: axis names, else the basis vectors
+    bool axis_aligned = false;  ///< words are axis names
+    MatrixX<double> basis;      ///< orthonormal basis of that span (6 × k)
   };
   struct Singularity {
     int constraints = 0, rank = 0;

@@ -438,8 +438,12 @@ std::string resultToJson(const SolveResult& r) {
   sing["singular_values_source"] = s.singular_values_from_policy ? "policy" : "recomputed";
   sing["inverse_effective_masses"] = array(s.inverse_effective_masses);
   Json words = Json::array();
-  for (const auto& w : s.lost_in_words)
-    words.push_back(Json{{"constraint", w.constraint}, {"link", w.link}, {"frame", w.frame}, {"lost", w.words}});
+  for (const auto& w : s.lost_in_words) {
+    Json basis = Json::array();
+    for (Eigen::Index k = 0; k < w.basis.cols(); ++k) basis.push_back(array(Vector6<double>(w.basis.col(k))));
+    words.push_back(Json{{"constraint", w.constraint}, {"link", w.link}, {"frame", w.frame}, {"lost", w.words},
+                         {"axis_aligned", w.axis_aligned}, {"basis", std::move(basis)}});
+  }
   sing["lost_in_words"] = std::move(words);
   sing["thresholds"] = Json{{"lost", s.threshold_lost}, {"near_singular", s.threshold_near_singular}};
   j["singularity"] = std::move(sing);

@@ -6,7 +6,6 @@
 #include <string>
 
 #include "commands.hpp"
-#include "lost_words.hpp"
 #include "text_util.hpp"
 
 namespace vereshchagin::cli {
@@ -105,7 +104,7 @@ std::string resultToText(const SolveResult& r) {
   if (!s.lost_in_words.empty()) {
     line("  lost directions, per constrained link:");
     for (const auto& w : s.lost_in_words)
-      line(format("    [%d] %s (%s): ", w.constraint, w.link.c_str(), w.frame.c_str()) + basisInWords(w.basis));
+      line(format("    [%d] %s (%s): ", w.constraint, w.link.c_str(), w.frame.c_str()) + w.words);
     line(format("  lost combinations (%ld, rows of all constraints in file order) and the wrenches they put on the links:",
                 static_cast<long>(s.lost_combinations.cols())));
     for (Eigen::Index j = 0; j < s.lost_combinations.cols(); ++j) {

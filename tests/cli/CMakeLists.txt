@@ -53,10 +53,15 @@ cli_test(usage.bad_policy_flag ARGS solve ${kuka} ${tasks}/kuka_singular.json --
 cli_test(help ARGS --help EXIT 0 STDOUT_HAS "usage: vereshchagin solve ROBOT.urdf TASK.json" "vereshchagin info" "exit status")
 
 # --- demo and info ---------------------------------------------------------------------------------
-cli_test(demo ARGS demo EXIT 0 STDOUT_HAS "rank 6 of 6, full_rank" "rank 3 of 6" "linear y, linear z, angular x")
+# Both scenarios: the KUKA LWR stretched (one set, three directions lost), then the two-armed torso, a
+# tree with a set on each gripper, where the folded left arm loses one direction of its own set only.
+cli_test(demo ARGS demo EXIT 0 STDOUT_HAS "rank 6 of 6, full_rank" "rank 3 of 6" "lost directions: linear y, linear z, angular x"
+         "Two-armed torso" "[0] left_tool0   keep the gripper's orientation" "rank 5 of 6, singular"
+         "[0] left_tool0   lost: angular x" "[1] right_tool0  lost: none")
 # From elsewhere the demo finds robots/ in the source tree.
 cli_test(demo.from_build_dir ARGS demo EXIT 0 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-         STDOUT_HAS "${PROJECT_SOURCE_DIR}/robots/kuka_lwr.urdf" "rank 3 of 6" "linear y, linear z, angular x")
+         STDOUT_HAS "${PROJECT_SOURCE_DIR}/robots/kuka_lwr.urdf" "rank 3 of 6" "linear y, linear z, angular x"
+                    "${PROJECT_SOURCE_DIR}/robots/torso_two_arms.urdf" "lost: angular x")
 cli_test(info.kuka ARGS info ${kuka} EXIT 0
          STDOUT_HAS "root link    link_0" "tip links    tool0" "DoF          7" "total mass   16 kg"
                     "joint_tool0" "link_7 -> tool0" "6 link_7")
@@ -93,6 +98,14 @@ cli_test(solve.kuka_feasible ARGS solve ${kuka} ${tasks}/kuka_feasible.json EXIT
               "singularity.rank = 5" "singularity.status = full_rank" "singularity.lost_combinations # 0"
               "singularity.unmet.0 in -1e-9,1e-9" "singularity.unmet.2 in -1e-9,1e-9" "singularity.unmet.4 in -1e-9,1e-9"
               "tau_command.0 in 1.4104113934,1.4104113935")
+# The tip form (extractChain) and the tip-less form (extractSubtree) of one task give the same numbers.
+foreach(form kuka_feasible kuka_feasible_no_tip)
+  cli_test(solve.tip_forms.${form} ARGS solve ${kuka} ${tasks}/${form}.json EXIT 0
+           JSON "joints # 7" "link_accelerations # 9" "singularity.rank = 5" "qdd.0 in 0.30964608762,0.30964608763"
+                "qdd.6 in -44.617986213373,-44.617986213372" "nu.0 in -33.564324213748,-33.564324213747"
+                "nu.4 in -0.28286007279084,-0.28286007279082" "tau_constraint.3 in 12.226388618119,12.226388618120"
+                "tau_command.0 in 1.4104113934,1.4104113935")
+endforeach()
 # A tree without "tip": joints in depth-first order, constraints on both tools.
 cli_test(solve.tree_two_tools ARGS solve robots/torso_two_arms.urdf ${tasks}/tree_two_tools.json EXIT 0
          JSON "joints # 9" "joints.0 = waist_joint" "joints.1 = left_shoulder_joint" "joints.5 = right_shoulder_joint"
@@ -100,6 +113,16 @@ cli_test(solve.tree_two_tools ARGS solve robots/torso_two_arms.urdf ${tasks}/tre
               "constraint_wrenches.0.link = left_tool0" "constraint_wrenches.1.link = right_tool0"
               "singularity.rank = 5" "singularity.rank_by_joint.0 = 5" "singularity.rank_by_joint.1 = 3"
               "singularity.unmet.3 in -1e-9,1e-9")
+# Which set lost what, on a tree: the folded left arm (the demo's second scenario at s = 0).
+cli_test(solve.tree_lost_by_set ARGS solve robots/torso_two_arms.urdf ${tasks}/tree_left_arm_folded.json EXIT 0
+         JSON "singularity.rank = 5" "singularity.status = singular" "singularity.lost_combinations # 1"
+              "singularity.lost_directions # 1" "singularity.lost_directions.0.constraint = 0"
+              "singularity.lost_in_words # 1" "singularity.lost_in_words.0 keys constraint,link,frame,lost,axis_aligned,basis"
+              "singularity.lost_in_words.0.constraint = 0" "singularity.lost_in_words.0.link = left_tool0"
+              "singularity.lost_in_words.0.lost = angular x" "singularity.lost_in_words.0.axis_aligned = ON"
+              "singularity.lost_in_words.0.basis # 1" "singularity.unmet.3 in -1e-9,1e-9" "singularity.unmet.5 in -1e-9,1e-9")
+cli_test(solve.tree_lost_by_set_text ARGS solve robots/torso_two_arms.urdf ${tasks}/tree_left_arm_folded.json --format text EXIT 0
+         STDOUT_HAS "rank 5 of 6: singular" "[0] left_tool0 (base_aligned): angular x" "the tree below torso")
 # No constraints, an external wrench: forward dynamics, checked against the closed form of the 2R arm.
 cli_test(solve.external_wrench ARGS solve robots/planar_2r.urdf ${tasks}/planar_2r_external_wrench.json EXIT 0
          JSON "qdd.0 in -19.7466667,-19.7466666" "qdd.1 in 75.8779166,75.8779167" "nu # 0" "constraint_wrenches # 0"

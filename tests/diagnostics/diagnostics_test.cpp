@@ -1,10 +1,11 @@
 // Singularity diagnostics: the rank the solver's policies reveal equals rank(AᵀJ) from the geometric
 // Jacobian on many random and constructed singular tasks; the report's KUKA case; lost directions
 // produce no joint torque; feasible tasks leave nothing unmet; behaviour on a walk into the elbow
-// singularity.
+// singularity; on the two-armed torso (a tree), which constraint set lost which directions.
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -218,6 +219,12 @@ TYPED_TEST(KukaStretched, RankThreeOfSixWithTheReportedLostSubspace) {
     EXPECT_EQ(lost.frame, Frame::LinkBaseAligned);
     EXPECT_NEAR(lost.wrench.toVector().norm(), 1.0, 1e-12);
   }
+  // Per set: the one set lost that subspace, named in words.
+  ASSERT_EQ(report.lost_by_set.size(), 1u);
+  EXPECT_EQ(report.lost_by_set[0].constraint, 0);
+  EXPECT_EQ(report.lost_by_set[0].wrenches.cols(), 3);
+  EXPECT_TRUE(report.lost_by_set[0].axis_aligned);
+  EXPECT_EQ(report.lost_by_set[0].words, "linear y, linear z, angular x");
 }
 
 // A force along a lost direction does no work on any joint: Jᵀ (A n) = 0.
@@ -312,6 +319,129 @@ TYPED_TEST(KukaStretched, ElbowWalkStaysBoundedAndDampingMakesItContinuous) {
   EXPECT_LT(largest_nu, 2e4);
   // Far into the singularity both drop the lost direction and agree.
   EXPECT_LT((damped.back().qdd - exact.back().qdd).norm(), 1e-3);
+}
+
+// --- per constraint set, on a tree -------------------------------------------------------------------
+
+Model<double> torso() { return loadUrdfFile(std::string(VERESHCHAGIN_SOURCE_DIR) + "/robots/torso_two_arms.urdf"); }
+
+// Joints: waist, left shoulder, upper arm, forearm (prismatic), wrist, then the right arm's four. In the
+// singular pose the left shoulder is at -90 deg and the upper-arm joint (behind a 0.1 rad roll, about x)
+// has turned the wrist axis onto the shoulder axis (0, 0.6, 0.8): the waist, shoulder, upper-arm and
+// wrist axes all lie in the chest's y-z plane, so the left gripper cannot turn about the chest's x axis.
+// The right arm is in a regular pose. (This arm has a prismatic forearm: stretching it out is not
+// singular; this folded pose is.)
+VectorXd torsoPose(double waist, bool singular) {
+  VectorXd q(9);
+  if (singular) {
+    q << waist, -M_PI / 2, std::atan2(0.8, 0.6) - 0.1, 0.05, 0.4, -0.3, 0.4, 0.08, -0.2;
+  } else {
+    q << waist, 0.3, -0.4, 0.1, 0.3, -0.3, 0.4, 0.08, -0.2;
+  }
+  return q;
+}
+
+// Set 0: the left gripper keeps its orientation (angular rows); set 1: the right gripper holds its
+// position (linear rows); both in base_aligned.
+AccelerationConstraints<double> grippers(const Model<double>& model) {
+  return {constraintSet(model.linkIndex("left_tool0"), Frame::LinkBaseAligned, MatrixXd::Identity(6, 6).rightCols(3)),
+          constraintSet(model.linkIndex("right_tool0"), Frame::LinkBaseAligned, MatrixXd::Identity(6, 6).leftCols(3))};
+}
+
+template <typename Policy>
+SingularityReport<double> torsoReport(const Model<double>& model, const VectorXd& q,
+                                      const AccelerationConstraints<double>& sets) {
+  HybridDynamics<double, Policy> solver(model, constraintRowCount(sets));
+  const VectorXd zero = VectorXd::Zero(model.dof());
+  EXPECT_EQ(solver.compute(q, zero, zero, kGravity, {}, sets), SolveStatus::Success);
+  return singularityReport(solver, sets);
+}
+
+template <typename Policy>
+class TorsoPerSet : public ::testing::Test {};
+TYPED_TEST_SUITE(TorsoPerSet, Policies);
+
+TYPED_TEST(TorsoPerSet, TheFoldedLeftArmLosesOneDirectionOfItsOwnSetOnly) {
+  const Model<double> model = torso();
+  const AccelerationConstraints<double> sets = grippers(model);
+  const int left = model.linkIndex("left_tool0");
+
+  // Regular: nothing lost.
+  const SingularityReport<double> regular = torsoReport<TypeParam>(model, torsoPose(0.0, false), sets);
+  EXPECT_EQ(regular.rank, 6);
+  EXPECT_TRUE(regular.lost_by_set.empty());
+
+  const SingularityReport<double> r = torsoReport<TypeParam>(model, torsoPose(0.0, true), sets);
+  EXPECT_EQ(r.rank, 5);
+  EXPECT_EQ(r.status, CouplingStatus::Singular);
+  ASSERT_EQ(r.lost_combinations.cols(), 1);
+  // The lost combination lives on set 0's rows (0..2) only.
+  EXPECT_LT(r.lost_combinations.col(0).tail(3).norm(), 1e-9);
+  EXPECT_NEAR(std::abs(r.lost_combinations(0, 0)), 1.0, 1e-9);  // set 0's row 0: angular x
+  for (const auto& d : r.lost_directions) EXPECT_EQ(d.constraint, 0);
+  ASSERT_EQ(r.lost_by_set.size(), 1u);
+  const LostOnSet<double>& lost = r.lost_by_set[0];
+  EXPECT_EQ(lost.constraint, 0);
+  EXPECT_EQ(lost.link, left);
+  EXPECT_EQ(lost.frame, Frame::LinkBaseAligned);
+  ASSERT_EQ(lost.rows.rows(), 3);
+  ASSERT_EQ(lost.rows.cols(), 1);
+  ASSERT_EQ(lost.wrenches.cols(), 1);
+  Vector6<double> angular_x = Vector6<double>::Zero();
+  angular_x[3] = 1.0;
+  EXPECT_NEAR(std::abs(lost.wrenches.col(0).dot(angular_x)), 1.0, 1e-9);
+  EXPECT_TRUE(lost.axis_aligned);
+  EXPECT_EQ(lost.words, "angular x");
+
+  // The same sets in the other order: the attribution follows the set, not its position.
+  const AccelerationConstraints<double> swapped{sets[1], sets[0]};
+  const SingularityReport<double> s = torsoReport<TypeParam>(model, torsoPose(0.0, true), swapped);
+  ASSERT_EQ(s.lost_by_set.size(), 1u);
+  EXPECT_EQ(s.lost_by_set[0].constraint, 1);
+  EXPECT_EQ(s.lost_by_set[0].link, left);
+  EXPECT_EQ(s.lost_by_set[0].words, "angular x");
+  EXPECT_LT(s.lost_combinations.col(0).head(3).norm(), 1e-9);
+
+  // With the waist turned by 0.3 rad the lost axis turns with the chest: not a coordinate axis of the
+  // base, so the words are the vector (cos 0.3, sin 0.3) in the angular part.
+  const SingularityReport<double> t = torsoReport<TypeParam>(model, torsoPose(0.3, true), sets);
+  EXPECT_EQ(t.rank, 5);
+  ASSERT_EQ(t.lost_by_set.size(), 1u);
+  EXPECT_EQ(t.lost_by_set[0].constraint, 0);
+  EXPECT_FALSE(t.lost_by_set[0].axis_aligned);
+  EXPECT_EQ(t.lost_by_set[0].words, "[0 0 0 0.955 0.296 0]");
+  Vector6<double> turned = Vector6<double>::Zero();
+  turned[3] = std::cos(0.3);
+  turned[4] = std::sin(0.3);
+  EXPECT_NEAR(std::abs(t.lost_by_set[0].wrenches.col(0).dot(turned)), 1.0, 1e-9);
+}
+
+// A row repeated in a second set on the same link loses a combination of both sets: both are named,
+// each with the direction; rows repeated inside one set lose a row but no wrench direction.
+TYPED_TEST(TorsoPerSet, SharedAndRedundantRows) {
+  const Model<double> model = torso();
+  const VectorXd q = torsoPose(0.0, false);
+  AccelerationConstraints<double> shared = grippers(model);
+  shared.push_back(constraintSet(model.linkIndex("left_tool0"), Frame::LinkBaseAligned, MatrixXd::Identity(6, 6).col(4)));
+  const SingularityReport<double> a = torsoReport<TypeParam>(model, q, shared);
+  EXPECT_EQ(a.rank, 6);
+  ASSERT_EQ(a.lost_by_set.size(), 2u);
+  EXPECT_EQ(a.lost_by_set[0].constraint, 0);
+  EXPECT_EQ(a.lost_by_set[1].constraint, 2);
+  EXPECT_EQ(a.lost_by_set[0].words, "angular y");
+  EXPECT_EQ(a.lost_by_set[1].words, "angular y");
+
+  AccelerationConstraints<double> redundant = grippers(model);
+  MatrixXd twice(6, 2);
+  twice << 1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0;
+  redundant[1] = constraintSet(model.linkIndex("right_tool0"), Frame::LinkBaseAligned, twice);
+  const SingularityReport<double> b = torsoReport<TypeParam>(model, q, redundant);
+  EXPECT_EQ(b.rank, 4);
+  ASSERT_EQ(b.lost_by_set.size(), 1u);
+  EXPECT_EQ(b.lost_by_set[0].constraint, 1);
+  EXPECT_EQ(b.lost_by_set[0].rows.cols(), 1);
+  EXPECT_EQ(b.lost_by_set[0].wrenches.cols(), 0);
+  EXPECT_EQ(b.lost_by_set[0].words, "redundant rows (no wrench direction lost)");
 }
 
 }  // namespace

@@ -9,6 +9,8 @@ set(solver_test_sources
   solver_instantiations.cpp
   solver_test_support.cpp
   oracle_test.cpp
+  one_sided_jacobi_test.cpp
+  tree_test.cpp
   singular_test.cpp
   kdl_reference_test.cpp
   thresholds_test.cpp
