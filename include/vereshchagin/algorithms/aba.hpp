@@ -34,7 +34,7 @@ void articulatedInwardStep(const Model<Scalar>& model, Workspace<Scalar>& ws, in
   ws.u[i] = tau_i - axis.dot(prismatic ? bias.linear() : bias.angular());
   const int p = model.parent(i);
   if (p == kRootBody) return;
-  const Vector6<Scalar> u_over_d = u_vec / ws.d[i];
+  const Vector6<Scalar> u_over_d = u_vec * (Scalar(1) / ws.d[i]);  // one division, not six
   const ArticulatedBodyInertia<Scalar> ia(Matrix6<Scalar>(inertia - u_over_d * u_vec.transpose()));
   const Force<Scalar> pa = bias + ia * ws.c[i] + Force<Scalar>::fromVector(Vector6<Scalar>(u_over_d * ws.u[i]));
   ws.inertia_articulated[p] += ia.transformed(ws.x_parent[i]);

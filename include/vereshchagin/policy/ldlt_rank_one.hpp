@@ -36,23 +36,23 @@ class LdltRankOne : public detail::CouplingCommon<ScalarT> {
     pivots_.setZero();
   }
   void addRankOne(const VectorX<Scalar>& w, const Scalar& d, int begin, int count) {
-    using std::abs;
-    using std::sqrt;
     this->addToDiagonal(w, d, begin, count);
     const int end = begin + count;
     z_.segment(begin, count) = w.segment(begin, count);
     // A pivot entry at rounding level of the update is treated as zero when its column holds nothing
     // yet; otherwise 1/p would fill the column with noise.
-    const Scalar z_norm = z_.segment(begin, count).norm();
-    const Scalar tiny = Scalar(count) * std::numeric_limits<Scalar>::epsilon() * z_norm;
+    // (Compared squared: |p| ≤ tiny ⇔ p² ≤ tiny², without a square root per joint.)
+    const Scalar tiny_factor = Scalar(count) * std::numeric_limits<Scalar>::epsilon();
+    const Scalar tiny_squared = tiny_factor * tiny_factor * z_.segment(begin, count).squaredNorm();
     Scalar alpha = Scalar(1) / d;
     for (int j = begin; j < end && alpha > Scalar(0); ++j) {
       const Scalar p = z_[j];
       const Scalar dj = pivots_[j];
-      if (p == Scalar(0) || (abs(p) <= tiny && !(dj > Scalar(0)))) continue;
+      if (p == Scalar(0) || (p * p <= tiny_squared && !(dj > Scalar(0)))) continue;
       const Scalar d_new = dj + alpha * p * p;
-      const Scalar beta = alpha * p / d_new;
-      alpha = alpha * dj / d_new;  // becomes 0 when the column was empty: the update is fully absorbed
+      const Scalar d_new_inv = Scalar(1) / d_new;
+      const Scalar beta = alpha * p * d_new_inv;
+      alpha = alpha * dj * d_new_inv;  // becomes 0 when the column was empty: the update is fully absorbed
       pivots_[j] = d_new;
       for (int i = j + 1; i < end; ++i) {
         z_[i] -= p * lower_(i, j);

@@ -62,7 +62,6 @@ class HybridDynamics {
     base_energy_.setZero(m_);
     w_.setZero(m_, n);
     w_scratch_.setZero(m_);
-    linear_scratch_.setZero(3, m_);
     col_begin_.assign(n, 0);
     col_end_.assign(n, 0);
     columns_body_.setZero(6, m_);
@@ -93,8 +92,10 @@ class HybridDynamics {
     const Motion<Scalar> a_base(-gravity, Vector3<Scalar>::Zero());
     forwardKinematics(model_, ws_, q, qd);
     gatherExternalWrenches(model_, ws_, wrenches);
-    layoutColumns(constraints);
-    loadConstraints(constraints, gravity);
+    if (m_ > 0) {  // with m = 0 every column range stays empty, as the constructor left it
+      layoutColumns(constraints);
+      loadConstraints(constraints, gravity);
+    }
 
     // Outward: rigid-body inertias and bias forces.
     for (int i = 0; i < n; ++i) detail::initArticulatedBody(model_, ws_, i);
@@ -265,30 +266,34 @@ class HybridDynamics {
     const int cb = col_begin_[i], cc = col_end_[i] - col_begin_[i];
     if (cc == 0) return;
     // w_i = A_iᵀ S_i: S is one axis, in the linear half of a prismatic joint, else the angular half.
-    // Everything below works on the 6 × cc block of the subtree's columns at once.
     const Vector3<Scalar>& axis = model_.jointAxis(i);
     const int half = model_.jointType(i) == JointType::Prismatic ? 0 : 3;
-    auto a_i = unit_forces_[i].middleCols(cb, cc);
-    auto w_i = w_.col(i).segment(cb, cc);
-    w_i.noalias() = a_i.middleRows(half, 3).transpose() * axis;
-    w_scratch_.segment(cb, cc) = w_i;
+    Matrix6X<Scalar>& a_i = unit_forces_[i];
+    for (int c = cb; c < cb + cc; ++c) w_(c, i) = axis.dot(a_i.col(c).template segment<3>(half));
+    w_scratch_.segment(cb, cc) = w_.col(i).segment(cb, cc);
     policy_.addRankOne(w_scratch_, ws_.d[i], cb, cc);
-    // A^a = A − (U/D) wᵀ, the energy the subtree's constraints see through this joint
-    // (e_i + A^aᵀ c_i + w u/D), and both handed to the parent, A^a transformed as forces (X* A^a).
-    const Vector6<Scalar> u_over_d = ws_.u_force[i].toVector() / ws_.d[i];
-    a_i.noalias() -= u_over_d * w_i.transpose();
-    auto e_i = energy_[i].segment(cb, cc);
-    e_i.noalias() += a_i.transpose() * ws_.c[i].toVector();
-    e_i += w_i * (ws_.u[i] / ws_.d[i]);
+    // A^a = A − (U/D) wᵀ, the energy the subtree's constraints see through this joint, and both
+    // handed to the parent (columns transformed as forces, X* A^a).
     const int p = model_.parent(i);
-    auto a_parent = (p == kRootBody ? base_unit_forces_ : unit_forces_[p]).middleCols(cb, cc);
-    (p == kRootBody ? base_energy_ : energy_[p]).segment(cb, cc) += e_i;
+    const Scalar d_inv = Scalar(1) / ws_.d[i];
+    const Vector6<Scalar> u_over_d = ws_.u_force[i].toVector() * d_inv;
+    const Scalar u_scaled = ws_.u[i] * d_inv;
+    const Motion<Scalar>& c_i = ws_.c[i];
     const Matrix3<Scalar>& r = ws_.x_parent[i].rotation();
-    auto linear = linear_scratch_.leftCols(cc);
-    linear.noalias() = r * a_i.template topRows<3>();
-    a_parent.template topRows<3>() += linear;
-    a_parent.template bottomRows<3>().noalias() += r * a_i.template bottomRows<3>();
-    a_parent.template bottomRows<3>().noalias() += skew(ws_.x_parent[i].translation()) * linear;
+    const Vector3<Scalar>& pos = ws_.x_parent[i].translation();
+    Matrix6X<Scalar>& a_parent = p == kRootBody ? base_unit_forces_ : unit_forces_[p];
+    VectorX<Scalar>& e_parent = p == kRootBody ? base_energy_ : energy_[p];
+    for (int c = cb; c < cb + cc; ++c) {
+      auto column = a_i.col(c);
+      column -= u_over_d * w_(c, i);
+      const Scalar e = energy_[i][c] + c_i.linear().dot(column.template head<3>()) +
+                       c_i.angular().dot(column.template tail<3>()) + w_(c, i) * u_scaled;
+      energy_[i][c] = e;
+      e_parent[c] += e;
+      const Vector3<Scalar> linear = r * column.template head<3>();
+      a_parent.col(c).template head<3>() += linear;
+      a_parent.col(c).template tail<3>() += r * column.template tail<3>() + pos.cross(linear);
+    }
   }
 
   void finishOutputs(const AccelerationConstraints<Scalar>& constraints) {
@@ -330,7 +335,6 @@ class HybridDynamics {
   VectorX<Scalar> base_energy_;
   MatrixX<Scalar> w_;                           // w_i per joint (m × n)
   VectorX<Scalar> w_scratch_;
-  Matrix3X<Scalar> linear_scratch_;             // R A^a (linear rows) of one joint's columns
   Matrix6X<Scalar> columns_body_;               // each constraint column in its body's coordinates
   Matrix6X<Scalar> directions_ = Matrix6X<Scalar>::Zero(6, m_);  // as given, user order
   std::vector<int> column_body_, column_user_, set_of_column_, set_order_, set_offset_;

@@ -13,7 +13,6 @@ template <typename Scalar> using VectorX = Eigen::Matrix<Scalar, Eigen::Dynamic,
 template <typename Scalar> using MatrixX = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
 /// A 6×m matrix whose columns are spatial vectors ([linear; angular] rows).
 template <typename Scalar> using Matrix6X = Eigen::Matrix<Scalar, 6, Eigen::Dynamic>;
-template <typename Scalar> using Matrix3X = Eigen::Matrix<Scalar, 3, Eigen::Dynamic>;
 
 /// The skew-symmetric matrix [v]× with [v]× u = v × u.
 template <typename Scalar>
