@@ -41,8 +41,8 @@ class ArticulatedBodyInertia {
   /// symmetric and (PH')ᵀ = −H'ᵀP: two skew products instead of four, and symmetry by construction.
   /// This is the hottest operation of ABA and the solver (once per joint per call).
   ArticulatedBodyInertia transformed(const Transform<Scalar>& x_ab) const {
-    // Plain loops over 3×3 arrays: at this size they compile to far fewer instructions than
-    // Eigen's expression temporaries (measured with callgrind, about 2× fewer).
+    // Plain loops over 3×3 arrays (callgrind: ~680 instructions per call at -O3, against ~870 for
+    // the dense block products this replaced and ~710 for the same formulas as Eigen expressions).
     const Matrix3<Scalar>& r = x_ab.rotation();
     const Vector3<Scalar>& p = x_ab.translation();
     Scalar m[3][3], h[3][3], j[3][3];
