@@ -23,7 +23,7 @@
 //     intermediate link (feasible ones are in no_allocation_test.cpp).
 // Worst errors seen (Eigen 3.4, g++ 12 -O2, all policies; printed at exit): rows on sensor frames vs on
 // the parent link 3.4e-15; the chain's part of a tree whose other branch is constrained too 9.6e-15
-// (Svd: 0); intermediate link against the oracle 1.3e-11 (Svd, LdltRankOne) and 3.6e-10 (Rrqr) at
+// (Svd: 0); intermediate link against the oracle 1.3e-11 (Svd, LdltRankOne) and 5.6e-10 (Rrqr) at
 // cond(L̃) up to 3.4e6 (random poses), 7.7e-15 at the singular q = 0; several sets / user order 1.7e-14.
 // Every "bit-identical" comparison is exact equality (EXPECT_EQ), and holds for all three policies.
 
