@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include "support/random.hpp"
+#include "support/robot_cases.hpp"
 #include "vereshchagin/vereshchagin.hpp"
 
 namespace vereshchagin::test {
@@ -101,34 +102,10 @@ inline LinkWrenches<double> randomWrenches(const Model3& model, Random& rng, int
 
 /// The robots most tests run on: chains and trees of 5–30 links with prismatic and fixed joints,
 /// rotor inertias on some joints and massless tool frames at some tips.
-struct RobotCase {
-  std::string name;
-  RandomModelOptions options;
-  std::uint32_t seed;
-};
-
-/// gtest prints the case by name (test names and ctest entries stay readable).
-inline void PrintTo(const RobotCase& c, std::ostream* os) { *os << c.name; }
-
 inline std::vector<RobotCase> robotCases() {
-  std::vector<RobotCase> cases;
-  auto add = [&](const std::string& name, int links, bool tree, std::uint32_t seed, double rotor, int tools) {
-    RandomModelOptions o;
-    o.links = links;
-    o.tree = tree;
-    o.prismatic_fraction = 0.25;
-    o.fixed_fraction = 0.15;
-    o.rotor_inertia_fraction = rotor;
-    o.tool_frames = tools;
-    cases.push_back(RobotCase{name, o, seed});
-  };
-  add("chain5", 5, false, 11, 0.0, 1);
-  add("chain12_rotors", 12, false, 12, 0.5, 1);
-  add("chain30", 30, false, 13, 0.3, 1);
-  add("tree8", 8, true, 21, 0.0, 2);
-  add("tree15_rotors", 15, true, 22, 0.5, 3);
-  add("tree30", 30, true, 23, 0.3, 4);
-  return cases;
+  return {robotCase("chain5", 5, false, 11, 0.25, 0.0, 1),        robotCase("chain12_rotors", 12, false, 12, 0.25, 0.5, 1),
+          robotCase("chain30", 30, false, 13, 0.25, 0.3, 1),      robotCase("tree8", 8, true, 21, 0.25, 0.0, 2),
+          robotCase("tree15_rotors", 15, true, 22, 0.25, 0.5, 3), robotCase("tree30", 30, true, 23, 0.25, 0.3, 4)};
 }
 
 inline double smallestEigenvalue(const Eigen::MatrixXd& m) {

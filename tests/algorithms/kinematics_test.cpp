@@ -179,7 +179,9 @@ TEST_P(Kinematics, VelocityAndAccelerationAreJacobianProducts) {
 }
 
 TEST_P(Kinematics, LinkPosesComposeThePlacementsOfTheDescription) {
-  // Every link's pose is its parent link's pose times the joint origin times the joint motion.
+  // Every link's pose is its parent link's pose times the joint origin times the joint motion (built
+  // here with Eigen's AngleAxis; jointMotion must be the same, and forwardKinematics' displacedPlacement
+  // must compose to it).
   const Model<double> m = model();
   Random rng(GetParam().seed + 500);
   const State s = test::randomState(m, rng);
@@ -192,6 +194,7 @@ TEST_P(Kinematics, LinkPosesComposeThePlacementsOfTheDescription) {
     Transform<double> motion;
     if (jd.type == JointType::Prismatic) motion = Transform<double>::fromTranslation(jd.axis * q);
     if (isRotational(jd.type)) motion = Transform<double>::fromRotation(Eigen::AngleAxisd(q, jd.axis).toRotationMatrix());
+    EXPECT_TRUE(jointMotion(jd.type, jd.axis, q).isApprox(motion, 1e-14)) << m.linkName(l);
     EXPECT_TRUE(pose[l].isApprox(pose[m.parentLink(l)] * jd.origin * motion, 1e-12)) << m.linkName(l);
   }
 }

@@ -272,40 +272,14 @@ bool randomFeasibleTask(const Model<double>& model, Random& rng, const Scenario&
 }
 
 std::vector<RobotCase> randomChains() {
-  std::vector<RobotCase> cases;
-  auto add = [&](const std::string& name, int links, std::uint32_t seed, double rotor, int tools) {
-    RandomModelOptions o;
-    o.links = links;
-    o.prismatic_fraction = 0.25;
-    o.fixed_fraction = 0.15;
-    o.rotor_inertia_fraction = rotor;
-    o.tool_frames = tools;
-    cases.push_back(RobotCase{name, o, seed});
-  };
-  add("chain5", 5, 101, 0.5, 1);
-  add("chain8", 8, 102, 0.0, 1);
-  add("chain12_rotors", 12, 103, 0.6, 1);
-  add("chain20", 20, 104, 0.3, 1);
-  add("chain30", 30, 105, 0.3, 1);
-  return cases;
+  return {robotCase("chain5", 5, false, 101, 0.25, 0.5, 1), robotCase("chain8", 8, false, 102, 0.25, 0.0, 1),
+          robotCase("chain12_rotors", 12, false, 103, 0.25, 0.6, 1), robotCase("chain20", 20, false, 104, 0.25, 0.3, 1),
+          robotCase("chain30", 30, false, 105, 0.25, 0.3, 1)};
 }
 
 std::vector<RobotCase> randomTrees() {
-  std::vector<RobotCase> cases;
-  auto add = [&](const std::string& name, int links, std::uint32_t seed, double rotor, int tools) {
-    RandomModelOptions o;
-    o.links = links;
-    o.tree = true;
-    o.prismatic_fraction = 0.2;
-    o.fixed_fraction = 0.15;
-    o.rotor_inertia_fraction = rotor;
-    o.tool_frames = tools;
-    cases.push_back(RobotCase{name, o, seed});
-  };
-  add("tree10", 10, 201, 0.3, 2);
-  add("tree16_rotors", 16, 202, 0.6, 3);
-  add("tree30", 30, 203, 0.3, 3);
-  return cases;
+  return {robotCase("tree10", 10, true, 201, 0.2, 0.3, 2), robotCase("tree16_rotors", 16, true, 202, 0.2, 0.6, 3),
+          robotCase("tree30", 30, true, 203, 0.2, 0.3, 3)};
 }
 
 // --- the KUKA LWR ---------------------------------------------------------------------------------------

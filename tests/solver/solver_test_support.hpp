@@ -19,6 +19,7 @@
 #include <gtest/gtest.h>
 
 #include "support/random.hpp"
+#include "support/robot_cases.hpp"
 #include "vereshchagin/vereshchagin.hpp"
 
 
@@ -103,12 +104,7 @@ std::vector<Scenario> constraintScenarios(const Model<double>& model, bool tree)
 bool randomFeasibleTask(const Model<double>& model, Random& rng, const Scenario& scenario, int first_frame,
                         Problem& problem, Oracle& oracle, double max_condition = 1e8, int attempts = 40);
 
-/// The robots of the random tests.
-struct RobotCase {
-  std::string name;
-  RandomModelOptions options;
-  std::uint32_t seed;
-};
+/// The robots of the random tests (support/robot_cases.hpp).
 std::vector<RobotCase> randomChains();
 std::vector<RobotCase> randomTrees();
 
