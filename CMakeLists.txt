@@ -14,6 +14,10 @@ option(VERESHCHAGIN_BUILD_BENCHMARKS "Build the Google Benchmark suite" OFF)
 option(VERESHCHAGIN_BUILD_CLI "Build the vereshchagin command-line program" ${VERESHCHAGIN_TOP_LEVEL})
 option(VERESHCHAGIN_WITH_URDF "Build the URDF loader (vereshchagin::urdf, needs urdfdom)" ${VERESHCHAGIN_TOP_LEVEL})
 option(VERESHCHAGIN_WARNINGS_AS_ERRORS "Treat compiler warnings in our own targets as errors" OFF)
+option(VERESHCHAGIN_BUILD_PRECOMPILED "Build and install vereshchagin::precompiled (the heavy templates for double, compiled once)" OFF)
+# A sanitizer build (the `sanitize` preset sets the flags): tests that link uninstrumented third-party
+# libraries (KDL) are skipped with a message.
+option(VERESHCHAGIN_SANITIZE "This is a sanitizer build" OFF)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -34,9 +38,16 @@ install(TARGETS vereshchagin EXPORT vereshchaginTargets)
 set(VERESHCHAGIN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/vereshchagin)
 install(EXPORT vereshchaginTargets NAMESPACE vereshchagin:: DESTINATION ${VERESHCHAGIN_CMAKE_DIR})
 
-if(VERESHCHAGIN_WITH_URDF OR VERESHCHAGIN_BUILD_CLI)
-  add_subdirectory(src)
-endif()
+# The explicit instantiations of vereshchagin/precompiled.hpp: vereshchagin::precompiled, built for
+# users who ask for it, and for our own tests and program (which then compile much faster).
+set(VERESHCHAGIN_PRECOMPILED_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/precompiled/model_and_algorithms.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/precompiled/policy_core.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/precompiled/svd.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/precompiled/ldlt_rank_one.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/precompiled/rrqr.cpp)
+
+add_subdirectory(src)
 
 configure_package_config_file(cmake/vereshchaginConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/vereshchaginConfig.cmake

@@ -68,9 +68,13 @@ int main(int argc, char** argv) {
     int min_rank = m;
     CouplingStatus worst = CouplingStatus::FullRank;
     for (const State& s : robot->states) {
-      check.compute(s.q, s.qd, s.tau, gravity(), robot->no_wrenches, *task);
+      const Status status = check.compute(s.q, s.qd, s.tau, gravity(), robot->no_wrenches, *task);
+      if (!status.ok()) {
+        std::fprintf(stderr, "task spread/n:%d: compute failed: %s\n", n, describe(status).c_str());
+        return 1;
+      }
       min_rank = std::min(min_rank, check.policy().rank());
-      worst = std::max(worst, check.policy().status());
+      worst = std::max(worst, check.policy().info());
     }
     const std::string tag = "spread/n:" + std::to_string(n);
     const std::string note = std::to_string(task->size()) + " sets, " + std::to_string(m) + " rows, min rank " +

@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
   robots.push_back({"kuka_regular", lwr, kukaStates(false), {}});
   robots.push_back({"kuka_stretched", lwr, kukaStates(true), {}});
   std::deque<AccelerationConstraints<double>> tasks;
-  const int tip = lwr.linkIndex("link_7");
+  const LinkIndex tip = lwr.linkIndex("link_7");
   const int reps = 0;  // the default --benchmark_repetitions applies to every row here
 #ifdef VERESHCHAGIN_BENCH_HAVE_KDL
   std::deque<std::unique_ptr<KdlRobot>> kdl_robots;

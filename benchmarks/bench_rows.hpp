@@ -1,7 +1,9 @@
 #pragma once
 // The timed rows, shared by both programs. Each row: set-up (solver or workspace construction, outputs
-// sized) outside the loop; the loop cycles through the robot's state pool and keeps the outputs alive
-// with benchmark::DoNotOptimize. Counters: n (segments), m (constraint rows), rank (of the coupling
+// sized) outside the loop, and one untimed call on every state of the pool whose Status must be ok (a
+// call whose inputs are rejected computes nothing, so it must not be timed); the loop then cycles
+// through the pool, discards the (already checked) Status and keeps the outputs alive with
+// benchmark::DoNotOptimize. Counters: n (segments), m (constraint rows), rank (of the coupling
 // matrix at the last state), t_per_seg (CPU time per call divided by n, in seconds).
 
 #include <string>
@@ -37,6 +39,20 @@ inline void setCounters(benchmark::State& st, int n, int m, int rank) {
       benchmark::Counter(n, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
+/// Runs `call(state)` once on every state of the robot's pool, before the timed loop: false (and the row
+/// marked as an error, with the reason) when one of them does not return ok.
+template <typename Call>
+bool inputsAccepted(benchmark::State& st, const Robot* robot, Call&& call) {
+  for (const State& s : robot->states) {
+    const Status status = call(s);
+    if (!status.ok()) {
+      st.SkipWithError(("input rejected: " + describe(status)).c_str());
+      return false;
+    }
+  }
+  return true;
+}
+
 /// Cycles 0, 1, ..., kStates − 1, 0, ... without a division.
 struct Cycle {
   std::size_t k = 0, count;
@@ -53,15 +69,17 @@ void hybridRow(benchmark::State& st, const Robot* robot, const AccelerationConst
   const int m = rowCount(*task);
   HybridDynamics<double, Policy> solver(robot->model, m);
   const Eigen::Vector3d g = gravity();
+  const auto solve = [&](const State& s) { return solver.compute(s.q, s.qd, s.tau, g, robot->no_wrenches, *task); };
+  if (!inputsAccepted(st, robot, solve)) return;
   Cycle cycle(robot->states.size());
   for (auto _ : st) {
     const State& s = robot->states[cycle.next()];
-    SolveStatus status = solver.compute(s.q, s.qd, s.tau, g, robot->no_wrenches, *task);
-    benchmark::DoNotOptimize(status);
+    // The Status was checked on every state of the pool before the loop.
+    (void)solver.compute(s.q, s.qd, s.tau, g, robot->no_wrenches, *task);
     benchmark::DoNotOptimize(solver.jointAccelerations().data());
     benchmark::ClobberMemory();
   }
-  if (solver.info() != SolveStatus::Success) st.SkipWithError("compute returned InvalidInput");
+  if (!solver.info().ok()) st.SkipWithError(("compute failed: " + describe(solver.info())).c_str());
   setCounters(st, robot->model.dof(), m, m > 0 ? solver.policy().rank() : 0);
 }
 
@@ -75,9 +93,10 @@ void registerHybrid(const std::string& robot_tag, const Robot* robot, const Acce
 
 inline void fkRow(benchmark::State& st, const Robot* robot) {
   Workspace<double> ws(robot->model);
+  if (!inputsAccepted(st, robot, [&](const State& s) { return forwardKinematics(robot->model, ws, s.q); })) return;
   Cycle cycle(robot->states.size());
   for (auto _ : st) {
-    forwardKinematics(robot->model, ws, robot->states[cycle.next()].q);
+    (void)forwardKinematics(robot->model, ws, robot->states[cycle.next()].q);  // Status checked before the loop
     benchmark::DoNotOptimize(ws.x_base.back());
     benchmark::ClobberMemory();
   }
@@ -88,10 +107,12 @@ inline void rneaRow(benchmark::State& st, const Robot* robot) {
   Workspace<double> ws(robot->model);
   Eigen::VectorXd tau(robot->model.dof());
   const Eigen::Vector3d g = gravity();
+  const auto call = [&](const State& s) { return rnea(robot->model, ws, s.q, s.qd, s.qdd, g, tau); };
+  if (!inputsAccepted(st, robot, call)) return;
   Cycle cycle(robot->states.size());
   for (auto _ : st) {
     const State& s = robot->states[cycle.next()];
-    rnea(robot->model, ws, s.q, s.qd, s.qdd, g, tau);
+    (void)rnea(robot->model, ws, s.q, s.qd, s.qdd, g, tau);  // Status checked before the loop
     benchmark::DoNotOptimize(tau.data());
     benchmark::ClobberMemory();
   }
@@ -101,9 +122,10 @@ inline void rneaRow(benchmark::State& st, const Robot* robot) {
 inline void crbaRow(benchmark::State& st, const Robot* robot) {
   Workspace<double> ws(robot->model);
   Eigen::MatrixXd mass(robot->model.dof(), robot->model.dof());
+  if (!inputsAccepted(st, robot, [&](const State& s) { return crba(robot->model, ws, s.q, mass); })) return;
   Cycle cycle(robot->states.size());
   for (auto _ : st) {
-    crba(robot->model, ws, robot->states[cycle.next()].q, mass);
+    (void)crba(robot->model, ws, robot->states[cycle.next()].q, mass);  // Status checked before the loop
     benchmark::DoNotOptimize(mass.data());
     benchmark::ClobberMemory();
   }
@@ -114,10 +136,12 @@ inline void abaRow(benchmark::State& st, const Robot* robot) {
   Workspace<double> ws(robot->model);
   Eigen::VectorXd qdd(robot->model.dof());
   const Eigen::Vector3d g = gravity();
+  const auto call = [&](const State& s) { return aba(robot->model, ws, s.q, s.qd, s.tau, g, qdd); };
+  if (!inputsAccepted(st, robot, call)) return;
   Cycle cycle(robot->states.size());
   for (auto _ : st) {
     const State& s = robot->states[cycle.next()];
-    aba(robot->model, ws, s.q, s.qd, s.tau, g, qdd);
+    (void)aba(robot->model, ws, s.q, s.qd, s.tau, g, qdd);  // Status checked before the loop
     benchmark::DoNotOptimize(qdd.data());
     benchmark::ClobberMemory();
   }

@@ -88,13 +88,13 @@ inline std::vector<State> kukaStates(bool stretched) {
   return states;
 }
 
-/// The set rows: unit constraint forces [f; n] along the first m axes of LinkBaseAligned
+/// The set rows: unit constraint forces [f; n] along the first m axes of ReferenceFrame::BaseAligned
 /// (m = 1: linear x; 3: linear x, y, z; 6: the full spatial acceleration), b = 0 (hold the tool point
 /// and, for m = 6, the orientation: no true acceleration along those rows).
-inline AccelerationConstraint<double> alignedSet(int link, int rows) {
+inline AccelerationConstraint<double> alignedSet(LinkIndex link, int rows) {
   AccelerationConstraint<double> set;
   set.link = link;
-  set.frame = Frame::LinkBaseAligned;
+  set.frame = ReferenceFrame::BaseAligned;
   set.kind = AccelerationKind::Spatial;
   set.directions = Matrix6X<double>::Identity(6, 6).leftCols(rows);
   set.acceleration_energy = Eigen::VectorXd::Zero(rows);
@@ -104,7 +104,7 @@ inline AccelerationConstraint<double> alignedSet(int link, int rows) {
 /// m rows on the link of the last body (what KDL's solver can express); empty for m = 0.
 inline AccelerationConstraints<double> tipConstraints(const Model<double>& model, int m) {
   if (m == 0) return {};
-  return {alignedSet(model.bodyLink(model.dof() - 1), m)};
+  return {alignedSet(model.linkOfBody(BodyIndex(model.dof() - 1)), m)};
 }
 
 /// Many constraints spread over intermediate links: a full 6-row set on the link of every 6th body
@@ -120,9 +120,9 @@ inline AccelerationConstraints<double> spreadConstraints(const Model<double>& mo
   AccelerationConstraints<double> sets;
   int left = rows;
   for (int body = 5; body < model.dof() && left >= 6; body += 6, left -= 6)
-    sets.push_back(alignedSet(model.bodyLink(body), 6));
+    sets.push_back(alignedSet(model.linkOfBody(BodyIndex(body)), 6));
   if (left > 0) {
-    AccelerationConstraint<double> set = alignedSet(model.bodyLink(model.dof() - 1), left);
+    AccelerationConstraint<double> set = alignedSet(model.linkOfBody(BodyIndex(model.dof() - 1)), left);
     for (int c = 0; c < left; ++c) {
       Vector6<double> d;
       for (int r = 0; r < 6; ++r) d[r] = std::cos(1.0 + 0.7 * r + 2.3 * c);  // generic, fixed
@@ -142,7 +142,7 @@ inline int rowCount(const AccelerationConstraints<double>& sets) { return constr
 /// X = (R, p) of body i, inertia = our body inertia (mass, centre of mass, inertia about it) in the
 /// body frame, which is the segment's tip frame; rotor inertia as the KDL joint inertia. So the tip frame
 /// of segment i is our body frame i, and KDL's tip constraint (root axes, reference point at the last
-/// tip) is our LinkBaseAligned on the last body's link.
+/// tip) is our ReferenceFrame::BaseAligned on the last body's link.
 struct KdlRobot {
   KDL::Chain chain;
   std::vector<KDL::JntArray> q, qd, tau, qdd;
@@ -169,11 +169,11 @@ inline KDL::JntArray kdlArray(const Eigen::VectorXd& v) {
 inline std::unique_ptr<KdlRobot> makeKdlRobot(const Robot& robot) {
   const Model<double>& model = robot.model;
   auto kdl = std::make_unique<KdlRobot>();
-  for (int i = 0; i < model.dof(); ++i) {
-    if (model.parent(i) != i - 1) throw ModelError("KDL benchmark rows need a chain");
+  for (BodyIndex i(0); i < model.dof(); ++i) {
+    if (model.parent(i) != BodyIndex(i - 1)) throw ModelError("KDL benchmark rows need a chain");
     const Transform<double>& x = model.treePlacement(i);
-    const Eigen::Vector3d axis = x.rotation() * model.jointAxis(i);
-    const bool prismatic = model.jointType(i) == JointType::Prismatic;
+    const Eigen::Vector3d axis = x.rotation() * model.bodyJointAxis(i);
+    const bool prismatic = model.bodyJointType(i) == JointType::Prismatic;
     const KDL::Joint joint(kdlVector(x.translation()), kdlVector(axis),
                            prismatic ? KDL::Joint::TransAxis : KDL::Joint::RotAxis, 1.0, 0.0,
                            model.rotorInertia(i));
@@ -216,7 +216,8 @@ inline double relativeError(const Eigen::VectorXd& a, const Eigen::VectorXd& b) 
 /// The set-up check: over the whole state pool, KDL's ChainFdSolver_RNE q̈ against our aba (must agree
 /// to 1e-9 relative to max(1, |q̈|∞), else every KDL row of this robot is dropped), and, for the record,
 /// ChainIdSolver_RNE against our rnea and ChainHdSolver_Vereshchagin (m = 6 at the tip) against our
-/// HybridDynamics<Svd> where the task has full rank.
+/// HybridDynamics<Svd> where the task has full rank. A call of ours that does not return ok (it would
+/// compute nothing) also drops the KDL rows, and the report says so.
 inline void checkKdl(const Robot& robot, KdlRobot& kdl) {
   const Model<double>& model = robot.model;
   const int n = model.dof();
@@ -235,28 +236,33 @@ inline void checkKdl(const Robot& robot, KdlRobot& kdl) {
   KDL::JntArray kdl_qdd(static_cast<unsigned>(n)), kdl_tau(static_cast<unsigned>(n)), kdl_tc(static_cast<unsigned>(n));
   double e_fd = 0, e_id = 0, e_hd = 0;
   int hd_compared = 0;
+  Status failed;  // the first call of ours that did not return ok
+  const auto record = [&failed](const Status& status) {
+    if (failed.ok() && !status.ok()) failed = status;
+    return status.ok();
+  };
   for (std::size_t k = 0; k < robot.states.size(); ++k) {
     const State& s = robot.states[k];
-    aba(model, ws, s.q, s.qd, s.tau, gravity(), qdd);
+    record(aba(model, ws, s.q, s.qd, s.tau, gravity(), qdd));
     fd.CartToJnt(kdl.q[k], kdl.qd[k], kdl.tau[k], kdl.no_wrenches, kdl_qdd);
     e_fd = std::max(e_fd, relativeError(kdl_qdd.data, qdd));
-    rnea(model, ws, s.q, s.qd, qdd, gravity(), tau);
+    record(rnea(model, ws, s.q, s.qd, qdd, gravity(), tau));
     id.CartToJnt(kdl.q[k], kdl.qd[k], kdlArray(qdd), kdl.no_wrenches, kdl_tau);
     e_id = std::max(e_id, relativeError(kdl_tau.data, tau));
     if (m > 0) {
-      ours.compute(s.q, s.qd, s.tau, gravity(), robot.no_wrenches, tip6);
-      if (ours.policy().rank() == m) {
+      if (record(ours.compute(s.q, s.qd, s.tau, gravity(), robot.no_wrenches, tip6)) && ours.policy().rank() == m) {
         hd.CartToJnt(kdl.q[k], kdl.qd[k], kdl_qdd, alfa, beta, kdl.no_wrenches, kdl.tau[k], kdl_tc);
         e_hd = std::max(e_hd, relativeError(kdl_qdd.data, ours.jointAccelerations()));
         ++hd_compared;
       }
     }
   }
-  kdl.valid = e_fd <= 1e-9;
+  kdl.valid = failed.ok() && e_fd <= 1e-9;
   std::ostringstream out;
   out << "FdSolver_RNE vs aba " << e_fd << ", IdSolver_RNE vs rnea " << e_id;
   if (m > 0) out << ", Vereshchagin m=6 vs Svd " << e_hd << " (" << hd_compared << " full-rank states)";
-  out << (kdl.valid ? " -> KDL rows on" : " -> KDL rows DROPPED (> 1e-9)");
+  if (!failed.ok()) out << ", our call failed: " << describe(failed);
+  out << (kdl.valid ? " -> KDL rows on" : failed.ok() ? " -> KDL rows DROPPED (> 1e-9)" : " -> KDL rows DROPPED");
   kdl.report = out.str();
 }
 

@@ -3,8 +3,9 @@
 //
 //   vereshchagin_profile_kuka <svd|ldlt|rrqr|aba> <m: 0..6> <regular|stretched> <calls>
 //
-// The solver is constructed and warmed up first; then `calls` solves run inside solveMany(), which is
-// never inlined, so that `callgrind --toggle-collect='*solveMany*'` measures exactly the solves.
+// The solver is constructed, its Status checked on every state of the pool, and warmed up first; then
+// `calls` solves run inside solveMany(), which is never inlined, so that
+// `callgrind --toggle-collect='*solveMany*'` measures exactly the solves.
 // benchmarks/profile_kuka.sh runs it under callgrind for the Svd and LdltRankOne policies.
 
 #include <cstdio>
@@ -26,7 +27,7 @@ __attribute__((noinline)) double solveMany(HybridDynamics<double, Policy>& solve
   double sum = 0.0;
   for (long c = 0; c < calls; ++c) {
     const State& s = states[static_cast<std::size_t>(c % kStates)];
-    solver.compute(s.q, s.qd, s.tau, gravity(), none, task);
+    (void)solver.compute(s.q, s.qd, s.tau, gravity(), none, task);  // Status checked once per state in run()
     sum += solver.jointAccelerations()[6];
   }
   return sum;
@@ -37,7 +38,7 @@ __attribute__((noinline)) double abaMany(const Model<double>& model, Workspace<d
   double sum = 0.0;
   for (long c = 0; c < calls; ++c) {
     const State& s = states[static_cast<std::size_t>(c % kStates)];
-    aba(model, ws, s.q, s.qd, s.tau, gravity(), qdd);
+    (void)aba(model, ws, s.q, s.qd, s.tau, gravity(), qdd);  // Status checked once per state in main()
     sum += qdd[6];
   }
   return sum;
@@ -48,6 +49,13 @@ int run(const Model<double>& model, const std::vector<State>& states, int m, lon
   const AccelerationConstraints<double> task = tipConstraints(model, m);
   HybridDynamics<double, Policy> solver(model, m);
   const LinkWrenches<double> none;
+  for (const State& s : states) {
+    const Status status = solver.compute(s.q, s.qd, s.tau, gravity(), none, task);
+    if (!status.ok()) {
+      std::fprintf(stderr, "compute failed: %s\n", describe(status).c_str());
+      return 1;
+    }
+  }
   solveMany(solver, states, task, none, 100);  // warm-up (collected too: 100 calls, negligible)
   const double sum = solveMany(solver, states, task, none, calls);
   std::printf("%ld calls, m = %d, rank %d, checksum %.6g\n", calls, m, m > 0 ? solver.policy().rank() : 0, sum);
@@ -74,6 +82,13 @@ int main(int argc, char** argv) {
   if (policy == "aba") {
     Workspace<double> ws(model);
     Eigen::VectorXd qdd(7);
+    for (const State& s : states) {
+      const Status status = aba(model, ws, s.q, s.qd, s.tau, gravity(), qdd);
+      if (!status.ok()) {
+        std::fprintf(stderr, "aba failed: %s\n", describe(status).c_str());
+        return 1;
+      }
+    }
     abaMany(model, ws, states, qdd, 100);
     std::printf("%ld calls of aba, checksum %.6g\n", calls, abaMany(model, ws, states, qdd, calls));
     return 0;

@@ -1,4 +1,16 @@
-# Compiled parts: the URDF loader (component vereshchagin::urdf) and the command-line program.
+# Compiled parts: the optional precompiled instantiations (vereshchagin::precompiled), the URDF loader
+# (component vereshchagin::urdf) and the command-line program.
+
+if(VERESHCHAGIN_BUILD_PRECOMPILED OR VERESHCHAGIN_BUILD_TESTS OR VERESHCHAGIN_BUILD_CLI)
+  add_library(vereshchagin_precompiled STATIC ${VERESHCHAGIN_PRECOMPILED_SOURCES})
+  add_library(vereshchagin::precompiled ALIAS vereshchagin_precompiled)
+  set_target_properties(vereshchagin_precompiled PROPERTIES EXPORT_NAME precompiled OUTPUT_NAME vereshchagin_precompiled
+                        POSITION_INDEPENDENT_CODE ON)
+  target_link_libraries(vereshchagin_precompiled PUBLIC vereshchagin::vereshchagin)
+  vereshchagin_target_warnings(vereshchagin_precompiled)
+  install(TARGETS vereshchagin_precompiled EXPORT vereshchaginPrecompiledTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(EXPORT vereshchaginPrecompiledTargets NAMESPACE vereshchagin:: DESTINATION ${VERESHCHAGIN_CMAKE_DIR})
+endif()
 
 if(VERESHCHAGIN_WITH_URDF)
   # urdfdom's package config also finds console_bridge and urdfdom_headers; its urdfdom_model target
@@ -34,10 +46,11 @@ if(VERESHCHAGIN_BUILD_CLI)
   # program keeps `demo` (then the spatial-algebra example), `spatial`, --help and --version.
   add_executable(vereshchagin_cli cli/main.cpp cli/demo.cpp)
   set_target_properties(vereshchagin_cli PROPERTIES OUTPUT_NAME vereshchagin)
-  target_link_libraries(vereshchagin_cli PRIVATE vereshchagin::vereshchagin)
+  # The solver and its report for double come precompiled (the CLI includes vereshchagin/precompiled.hpp).
+  target_link_libraries(vereshchagin_cli PRIVATE vereshchagin::vereshchagin vereshchagin::precompiled)
   if(TARGET vereshchagin::urdf)
     find_package(nlohmann_json 3 REQUIRED)
-    target_sources(vereshchagin_cli PRIVATE cli/solve.cpp cli/task_io.cpp cli/text_report.cpp cli/info.cpp)
+    target_sources(vereshchagin_cli PRIVATE cli/robot.cpp cli/solve.cpp cli/task_io.cpp cli/text_report.cpp cli/info.cpp)
     target_link_libraries(vereshchagin_cli PRIVATE vereshchagin::urdf nlohmann_json::nlohmann_json)
     target_compile_definitions(vereshchagin_cli PRIVATE VERESHCHAGIN_HAVE_URDF=1
       VERESHCHAGIN_SOURCE_ROBOTS="${PROJECT_SOURCE_DIR}/robots"

@@ -11,7 +11,7 @@
 #include "cli_error.hpp"
 #include "commands.hpp"
 #include "text_util.hpp"
-#include "vereshchagin/vereshchagin.hpp"
+#include "vereshchagin/precompiled.hpp"  // the solver for double comes from vereshchagin::precompiled
 #ifdef VERESHCHAGIN_HAVE_URDF
 #include "vereshchagin/io/urdf.hpp"
 #endif
@@ -47,10 +47,10 @@ Model<double> loadDemoRobot(const std::string& path) {
   }
 }
 
-AccelerationConstraint<double> holdStill(int link, int first_row, int rows) {
+AccelerationConstraint<double> holdStill(LinkIndex link, int first_row, int rows) {
   AccelerationConstraint<double> set;
   set.link = link;
-  set.frame = Frame::LinkBaseAligned;
+  set.frame = ReferenceFrame::BaseAligned;
   set.kind = AccelerationKind::Spatial;
   set.directions = Matrix6X<double>::Identity(6, 6).middleCols(first_row, rows);
   set.acceleration_energy = VectorX<double>::Zero(rows);
@@ -83,8 +83,7 @@ int kukaDemo() {
   const double steps[] = {1.0, 0.5, 0.1, 1e-2, 1e-3, 1e-5, 0.0};
   for (double s : steps) {
     const VectorX<double> q = s * q0;
-    if (solver.compute(q, qd, tau, gravity, {}, task) != SolveStatus::Success)
-      throw std::logic_error("the solver rejected the demo task");
+    if (!solver.compute(q, qd, tau, gravity, {}, task).ok()) throw std::logic_error("the solver rejected the demo task");
     const SingularityReport<double> report = singularityReport(solver, task);
     std::printf("\n  s = %-6g rank %d of 6, %s, condition number %.3g\n", s, report.rank,
                 couplingStatusName(report.status), report.condition_number);
@@ -130,8 +129,7 @@ int torsoDemo() {
   const double steps[] = {1.0, 0.1, 1e-3, 1e-5, 0.0};
   for (double s : steps) {
     const VectorX<double> q = singular + s * (regular - singular);
-    if (solver.compute(q, qd, tau, gravity, {}, task) != SolveStatus::Success)
-      throw std::logic_error("the solver rejected the demo task");
+    if (!solver.compute(q, qd, tau, gravity, {}, task).ok()) throw std::logic_error("the solver rejected the demo task");
     const SingularityReport<double> report = singularityReport(solver, task);
     std::printf("\n  s = %-6g rank %d of 6, %s, condition number %.3g\n", s, report.rank,
                 couplingStatusName(report.status), report.condition_number);

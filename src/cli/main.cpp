@@ -20,9 +20,9 @@ namespace {
 const char* const kUsage =
     "usage: vereshchagin solve ROBOT.urdf TASK.json [--policy svd|ldlt|rrqr] [--format json|text]\n"
     "                          [--allow-nonphysical-inertia]\n"
-    "                              solve one instant of a hybrid-dynamics task (task file format:\n"
-    "                              task-format.md; TASK.json '-' reads standard input); the result is\n"
-    "                              JSON on stdout, or a readable report with --format text\n"
+    "                              solve one instant of a hybrid-dynamics task (task and result\n"
+    "                              files: docs/task-format.md; TASK.json '-' reads standard input);\n"
+    "                              the result is JSON on stdout, or a readable report with --format text\n"
     "       vereshchagin info ROBOT.urdf [--allow-nonphysical-inertia]\n"
     "                              root, tips, DoF, masses, links and joints of a robot\n"
     "       vereshchagin demo      walk the KUKA LWR, then a two-armed torso, into singularities and\n"

@@ -1,5 +1,5 @@
 #pragma once
-// Loading the robot for the commands (defined in solve.cpp).
+// Loading the robot for the commands (robot.cpp).
 
 #include <string>
 

@@ -1,5 +1,5 @@
 // `vereshchagin solve ROBOT.urdf TASK.json`: the task checked against the robot, solved with the
-// chosen policy, and the result in the documented format (/work/shared/task-format.md).
+// chosen policy, and the result in the documented format (docs/task-format.md).
 
 #include <cstdio>
 #include <iostream>
@@ -9,13 +9,8 @@
 #include "commands.hpp"
 #include "robot.hpp"
 #include "task_io.hpp"
-#include "vereshchagin/diagnostics/singularity_report.hpp"
-#include "vereshchagin/io/urdf.hpp"
-#include "vereshchagin/model/model_edit.hpp"
-#include "vereshchagin/policy/ldlt_rank_one.hpp"
-#include "vereshchagin/policy/rrqr.hpp"
-#include "vereshchagin/policy/svd.hpp"
-#include "vereshchagin/solver/hybrid_dynamics.hpp"
+#include "text_util.hpp"
+#include "vereshchagin/precompiled.hpp"  // the solvers and reports for double come from vereshchagin::precompiled
 
 namespace vereshchagin::cli {
 
@@ -29,16 +24,42 @@ struct Problem {
   AccelerationConstraints<double> constraints;
 };
 
+/// The model the task asks for: the chain root -> tip, or the whole tree below root; `description`
+/// names it for messages.
+Model<double> taskModel(const Task& task, const Model<double>& full, const SolveOptions& options,
+                        std::string& description) {
+  BuildOptions build;
+  build.require_physical_inertia = !options.allow_nonphysical_inertia;
+  const std::string root = task.root.value_or(full.rootLinkName());
+  if (!full.hasLink(root)) failInput(task.source, "root", "unknown link '" + root + "' (not in " + options.urdf_path + ")");
+  if (task.tip) {
+    if (!full.hasLink(*task.tip))
+      failInput(task.source, "tip", "unknown link '" + *task.tip + "' (not in " + options.urdf_path + ")");
+    description = "the chain '" + root + "' -> '" + *task.tip + "'";
+    try {
+      return extractChain(full, root, *task.tip, build);
+    } catch (const ModelError& e) {
+      failInput(task.source, "tip", e.what());
+    }
+  }
+  description = "the tree below '" + root + "'";
+  try {
+    return extractSubtree(full, root, build);
+  } catch (const ModelError& e) {
+    failInput(task.source, "root", e.what());
+  }
+}
+
+/// Resolves names and joint arrays against the task's model; every failure names the field.
 class Resolver {
  public:
   Resolver(const Task& task, const std::string& urdf_path, const Model<double>& full, const Model<double>& model,
            std::string description)
       : task_(task), urdf_path_(urdf_path), full_(full), model_(model), description_(std::move(description)) {}
 
-  int link(const std::string& name, const std::string& field) const {
+  LinkIndex link(const std::string& name, const std::string& field) const {
     if (model_.hasLink(name)) return model_.linkIndex(name);
-    if (full_.hasLink(name))
-      failInput(task_.source, field, "link '" + name + "' is not part of " + description_);
+    if (full_.hasLink(name)) failInput(task_.source, field, "link '" + name + "' is not part of " + description_);
     failInput(task_.source, field, "unknown link '" + name + "' (not in " + urdf_path_ + ")");
   }
   VectorX<double> jointArray(const std::optional<std::vector<double>>& values, const std::string& field) const {
@@ -46,8 +67,8 @@ class Resolver {
     if (!values) return VectorX<double>::Zero(n);
     if (static_cast<int>(values->size()) != n)
       failInput(task_.source, field,
-                "expected " + std::to_string(n) + " numbers, got " + std::to_string(values->size()) +
-                    " (one per movable joint of " + description_ + ")");
+                "expected " + count(n, "number") + ", got " + std::to_string(values->size()) + " (one per movable joint of " +
+                    description_ + ")");
     return Eigen::Map<const VectorX<double>>(values->data(), n);
   }
 
@@ -59,29 +80,45 @@ class Resolver {
   std::string description_;
 };
 
-template <typename Policy>
-void solveWith(const Problem& p, const Task& task, SolveResult& r) {
-  const int m = constraintRowCount(p.constraints);
-  HybridDynamics<double, Policy> solver(p.model, m);
-  const Vector3<double>& g = task.gravity;
-  if (solver.compute(p.q, p.qd, p.tau, g, p.wrenches, p.constraints) != SolveStatus::Success)
-    throw std::logic_error("the solver rejected a task that passed the command-line checks");
-  const SingularityReport<double> report = singularityReport(solver, p.constraints);
-  const Model<double>& model = p.model;
+Problem resolveProblem(const Task& task, const SolveOptions& options, const Model<double>& full) {
+  std::string description;
+  Problem p{taskModel(task, full, options, description), {}, {}, {}, {}, {}};
+  const Resolver resolve(task, options.urdf_path, full, p.model, description);
+  p.q = resolve.jointArray(task.q, "q");
+  p.qd = resolve.jointArray(task.qd, "qd");
+  p.tau = resolve.jointArray(task.tau, "tau");
+  if (task.rotor_inertia) {
+    const VectorX<double> d = resolve.jointArray(task.rotor_inertia, "rotor_inertia");
+    BuildOptions build;
+    build.require_physical_inertia = !options.allow_nonphysical_inertia;
+    try {
+      p.model = withRotorInertias(p.model, d, build);
+    } catch (const ModelError& e) {
+      failInput(task.source, "rotor_inertia", e.what());
+    }
+  }
+  for (std::size_t k = 0; k < task.external_wrenches.size(); ++k) {
+    const TaskWrench& w = task.external_wrenches[k];
+    p.wrenches.push_back({resolve.link(w.link, "external_wrenches[" + std::to_string(k) + "].link"), w.frame,
+                          Force<double>::fromVector(w.wrench)});
+  }
+  for (std::size_t k = 0; k < task.constraints.size(); ++k) {
+    const TaskConstraint& c = task.constraints[k];
+    AccelerationConstraint<double> set;
+    set.link = resolve.link(c.link, "constraints[" + std::to_string(k) + "].link");
+    set.frame = c.frame;
+    set.kind = c.kind;
+    set.directions = c.directions;
+    set.acceleration_energy = c.acceleration_energy;
+    p.constraints.push_back(std::move(set));
+  }
+  return p;
+}
 
-  r.joints = model.jointNames();
-  r.qdd = solver.jointAccelerations();
-  r.tau_constraint = solver.tauConstraint();
-  r.tau_command = p.tau + r.tau_constraint;
-  r.nu = solver.constraintForces();
-  for (int k = 0; k < static_cast<int>(p.constraints.size()); ++k)
-    r.constraint_wrenches.push_back({model.linkName(p.constraints[k].link), frameName(p.constraints[k].frame),
-                                     solver.constraintWrench(k).toVector()});
-  for (int l = 0; l < model.linkCount(); ++l)
-    r.link_accelerations.emplace_back(model.linkName(l),
-                                      solver.linkAcceleration(l, Frame::Base, AccelerationKind::Spatial).toVector());
-
-  SolveResult::Singularity& s = r.singularity;
+/// The singularity block of the result, with names.
+SolveResult::Singularity singularityOf(const SingularityReport<double>& report, const Model<double>& model,
+                                       const CouplingThresholds<double>& thresholds) {
+  SolveResult::Singularity s;
   s.constraints = report.constraints;
   s.rank = report.rank;
   s.status = couplingStatusName(report.status);
@@ -89,106 +126,52 @@ void solveWith(const Problem& p, const Task& task, SolveResult& r) {
   s.singular_values_from_policy = report.singular_values_from_policy;
   s.condition_number = report.condition_number;
   s.lost_combinations = report.lost_combinations;
-  if (s.lost_combinations.rows() != m) s.lost_combinations.setZero(m, 0);
   for (const auto& d : report.lost_directions)
-    s.lost_directions.push_back({d.direction, d.constraint, model.linkName(d.link), frameName(d.frame),
+    s.lost_directions.push_back({d.direction, d.constraint, model.linkName(d.link), referenceFrameName(d.frame),
                                  d.wrench.toVector(), axisName(d.wrench.toVector())});
   for (const auto& lost : report.lost_by_set)
-    s.lost_in_words.push_back(
-        {lost.constraint, model.linkName(lost.link), frameName(lost.frame), lost.words, lost.axis_aligned, lost.wrenches});
+    s.lost_in_words.push_back({lost.constraint, model.linkName(lost.link), referenceFrameName(lost.frame), lost.words,
+                               lost.axis_aligned, lost.wrenches});
   s.unmet = report.unmet;
   s.rank_by_joint = report.rank_by_joint;
   s.inverse_effective_masses = report.inverse_effective_masses;
-  s.threshold_lost = solver.policy().thresholds().lost;
-  s.threshold_near_singular = solver.policy().thresholds().near_singular;
+  s.threshold_lost = thresholds.lost;
+  s.threshold_near_singular = thresholds.near_singular;
+  return s;
 }
 
-/// Points command-line users at the opt-out for non-physical inertias.
-std::string withInertiaHint(const std::string& message) {
-  return message.find("not physical") == std::string::npos
-             ? message
-             : message + " (command line: --allow-nonphysical-inertia)";
+template <typename Policy>
+void solveWith(const Problem& p, const Task& task, SolveResult& r) {
+  HybridDynamics<double, Policy> solver(p.model, constraintRowCount(p.constraints));
+  const Status status = solver.compute(p.q, p.qd, p.tau, task.gravity, p.wrenches, p.constraints);
+  if (!status.ok())
+    throw std::logic_error("the solver rejected a task that passed the command-line checks (" + describe(status) + ")");
+  const Model<double>& model = p.model;
+  r.joints = model.jointNames();
+  r.qdd = solver.jointAccelerations();
+  r.tau_constraint = solver.tauConstraint();
+  r.tau_command = p.tau + r.tau_constraint;
+  r.nu = solver.constraintForces();
+  for (int k = 0; k < static_cast<int>(p.constraints.size()); ++k)
+    r.constraint_wrenches.push_back({model.linkName(p.constraints[k].link), referenceFrameName(p.constraints[k].frame),
+                                     solver.constraintWrench(k).toVector()});
+  for (LinkIndex l(0); l < model.linkCount(); ++l)
+    r.link_accelerations.emplace_back(
+        model.linkName(l), solver.linkAcceleration(l, ReferenceFrame::Base, AccelerationKind::Spatial).toVector());
+  r.singularity = singularityOf(singularityReport(solver, p.constraints), model, solver.policy().thresholds());
 }
 
 }  // namespace
 
-Model<double> loadRobot(const std::string& path, bool allow_nonphysical_inertia) {
-  try {
-    UrdfOptions options;
-    options.build.require_physical_inertia = !allow_nonphysical_inertia;
-    return loadUrdfFile(path, options);
-  } catch (const UrdfError& e) {
-    throw InputError(withInertiaHint(e.what()));  // "<path>: ..."
-  } catch (const ModelError& e) {
-    throw InputError(withInertiaHint(path + ": " + e.what()));
-  }
-}
-
 SolveResult solveTask(const SolveOptions& options) {
   const Task task = readTaskFile(options.task_path);
-  BuildOptions build;
-  build.require_physical_inertia = !options.allow_nonphysical_inertia;
   const Model<double> full = loadRobot(options.urdf_path, options.allow_nonphysical_inertia);
-  const std::string& source = task.source;
-
-  // The model: the chain root -> tip, or the whole tree below root.
-  const std::string root = task.root.value_or(full.rootLinkName());
-  if (!full.hasLink(root)) failInput(source, "root", "unknown link '" + root + "' (not in " + options.urdf_path + ")");
-  std::string description;
-  Model<double> model = [&]() {
-    if (task.tip) {
-      if (!full.hasLink(*task.tip))
-        failInput(source, "tip", "unknown link '" + *task.tip + "' (not in " + options.urdf_path + ")");
-      description = "the chain '" + root + "' -> '" + *task.tip + "'";
-      try {
-        return extractChain(full, root, *task.tip, build);
-      } catch (const ModelError& e) {
-        failInput(source, "tip", e.what());
-      }
-    }
-    description = "the tree below '" + root + "'";
-    try {
-      return extractSubtree(full, root, build);
-    } catch (const ModelError& e) {
-      failInput(source, "root", e.what());
-    }
-  }();
-
-  Problem p{model, {}, {}, {}, {}, {}};
-  {
-    const Resolver resolve(task, options.urdf_path, full, model, description);
-    p.q = resolve.jointArray(task.q, "q");
-    p.qd = resolve.jointArray(task.qd, "qd");
-    p.tau = resolve.jointArray(task.tau, "tau");
-    if (task.rotor_inertia) {
-      const VectorX<double> d = resolve.jointArray(task.rotor_inertia, "rotor_inertia");
-      try {
-        p.model = withRotorInertias(model, d, build);
-      } catch (const ModelError& e) {
-        failInput(source, "rotor_inertia", e.what());
-      }
-    }
-    for (std::size_t k = 0; k < task.external_wrenches.size(); ++k) {
-      const TaskWrench& w = task.external_wrenches[k];
-      p.wrenches.push_back({resolve.link(w.link, "external_wrenches[" + std::to_string(k) + "].link"), w.frame,
-                            Force<double>::fromVector(w.wrench)});
-    }
-    for (std::size_t k = 0; k < task.constraints.size(); ++k) {
-      const TaskConstraint& c = task.constraints[k];
-      AccelerationConstraint<double> set;
-      set.link = resolve.link(c.link, "constraints[" + std::to_string(k) + "].link");
-      set.frame = c.frame;
-      set.kind = c.kind;
-      set.directions = c.directions;
-      set.acceleration_energy = c.acceleration_energy;
-      p.constraints.push_back(std::move(set));
-    }
-  }
+  const Problem p = resolveProblem(task, options, full);
 
   SolveResult r;
   r.urdf_path = options.urdf_path;
-  r.task_path = source;
-  r.root = root;
+  r.task_path = task.source;
+  r.root = task.root.value_or(full.rootLinkName());
   r.tip = task.tip.value_or("");
   r.q.assign(p.q.data(), p.q.data() + p.q.size());
   r.qd.assign(p.qd.data(), p.qd.data() + p.qd.size());

@@ -1,14 +1,14 @@
 #pragma once
-// A task file (/work/shared/task-format.md, docs: the "Task" section) after it has been read and
-// checked, and the result of solving it. Plain data: no JSON here (task_io.cpp reads and writes the
-// JSON; text_report.cpp prints the same result for people).
+// A task file (docs/task-format.md, "The task file") after it has been read and checked, and the
+// result of solving it. Plain data: no JSON here (task_io.cpp reads and writes the JSON;
+// text_report.cpp prints the same result for people).
 
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "vereshchagin/model/frame.hpp"
+#include "vereshchagin/model/reference_frame.hpp"
 #include "vereshchagin/spatial/types.hpp"
 
 namespace vereshchagin::cli {
@@ -31,21 +31,17 @@ inline std::optional<PolicyKind> policyKindFromName(const std::string& name) {
   return std::nullopt;
 }
 
-inline const char* accelerationKindName(AccelerationKind k) {
-  return k == AccelerationKind::Classical ? "classical" : "spatial";
-}
-
 /// An entry of "external_wrenches".
 struct TaskWrench {
   std::string link;
-  Frame frame = Frame::Base;
+  ReferenceFrame frame = ReferenceFrame::Base;
   Vector6<double> wrench = Vector6<double>::Zero();
 };
 
 /// An entry of "constraints".
 struct TaskConstraint {
   std::string link;
-  Frame frame = Frame::Base;
+  ReferenceFrame frame = ReferenceFrame::Base;
   AccelerationKind kind = AccelerationKind::Spatial;
   Matrix6X<double> directions;          ///< 6 × m_k, every column non-zero
   VectorX<double> acceleration_energy;  ///< m_k

@@ -1,4 +1,4 @@
-// Reading task files and writing result files (/work/shared/task-format.md).
+// Reading task files and writing result files (docs/task-format.md).
 //
 // The task is parsed with a SAX handler that builds the document itself, so that it can reject what
 // a DOM parse would accept silently or report without naming the field: a key given twice (the last
@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_error.hpp"
+#include "text_util.hpp"
 
 namespace vereshchagin::cli {
 
@@ -188,7 +189,7 @@ class Checker {
         if (suggestion.empty() && editDistance(key, a) <= 2) suggestion = a;
       }
       if (known) continue;
-      fail(member(field, key), "unknown field" + (suggestion.empty() ? std::string() : " (did you mean '" + suggestion + "'?)") +
+      fail(member(field, key.empty() ? "\"\"" : key), "unknown field" + (suggestion.empty() ? std::string() : " (did you mean '" + suggestion + "'?)") +
                                    "; expected one of " + list + " (keys starting with '_' are comments)");
     }
   }
@@ -217,21 +218,20 @@ class Checker {
   }
   /// An array of numbers; `count` < 0: any length.
   std::vector<double> numbers(const Json& v, const std::string& field, int count, const std::string& what = "") const {
-    const std::string expected = count < 0 ? "an array of numbers" : "an array of " + std::to_string(count) + " numbers";
+    const std::string expected = count < 0 ? "an array of numbers" : "an array of " + cli::count(count, "number");
     if (!v.is_array()) fail(field, "expected " + expected + (what.empty() ? "" : " (" + what + ")") + ", got " + typeName(v));
     if (count >= 0 && v.size() != static_cast<std::size_t>(count))
-      fail(field, "expected " + std::to_string(count) + " numbers, got " + std::to_string(v.size()) +
+      fail(field, "expected " + cli::count(count, "number") + ", got " + std::to_string(v.size()) +
                       (what.empty() ? "" : " (" + what + ")"));
     std::vector<double> out;
     out.reserve(v.size());
     for (std::size_t i = 0; i < v.size(); ++i) out.push_back(number(v[i], element(field, i)));
     return out;
   }
-  Frame frame(const Json& v, const std::string& field) const {
+  ReferenceFrame frame(const Json& v, const std::string& field) const {
     const std::string name = string(v, field, "a frame: base, link or base_aligned");
-    if (name == "base") return Frame::Base;
-    if (name == "link") return Frame::Link;
-    if (name == "base_aligned") return Frame::LinkBaseAligned;
+    for (ReferenceFrame f : {ReferenceFrame::Base, ReferenceFrame::Link, ReferenceFrame::BaseAligned})
+      if (name == referenceFrameName(f)) return f;
     fail(field, "unknown frame '" + name + "' (expected base, link or base_aligned)");
   }
 

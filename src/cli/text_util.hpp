@@ -29,6 +29,9 @@ inline std::string pad(const std::string& s, std::size_t width) {
   return s.size() >= width ? s : s + std::string(width - s.size(), ' ');
 }
 
+/// "1 number", "7 numbers".
+inline std::string count(long n, const std::string& noun) { return std::to_string(n) + " " + noun + (n == 1 ? "" : "s"); }
+
 /// A number right-aligned in a column of width 13 (6 significant digits; −0 printed as 0).
 inline std::string num(double x) { return format(" %12.6g", x == 0.0 ? 0.0 : x); }
 

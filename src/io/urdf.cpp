@@ -246,8 +246,10 @@ Model<double> buildModel(const std::string& source, const std::string& xml, cons
   std::vector<JointDescription<double>> joints;
   for (const auto& n : joint_names) joints.push_back(toJointDescription(source, *urdf_model.joints_.at(n)));
 
-  for (const auto& [name, d] : options.rotor_inertia) {
-    auto it = std::find_if(joints.begin(), joints.end(), [&](const JointDescription<double>& j) { return j.name == name; });
+  for (const auto& entry : options.rotor_inertia) {
+    const std::string& name = entry.first;
+    const double d = entry.second;
+    auto it = std::find_if(joints.begin(), joints.end(), [&name](const JointDescription<double>& j) { return j.name == name; });
     if (it == joints.end())
       throw UrdfError(source, "rotor inertia given for joint '" + name + "', which is not a joint of this URDF");
     if (!isMovable(it->type))

@@ -7,7 +7,7 @@
 #include <Eigen/LU>
 #include <gtest/gtest.h>
 
-#include "algorithm_test_helpers.hpp"
+#include "support/algorithm_test_helpers.hpp"
 #include "support/matrix_compare.hpp"
 #include "support/random_spatial.hpp"
 
@@ -131,7 +131,7 @@ TEST_P(RandomRobot, RotorInertiaAddsExactlyDOnTheDiagonal) {
   const Model<double> m = model();
   const Model<double> bare = withRotorInertias(m, Eigen::VectorXd::Zero(m.dof()));
   Eigen::VectorXd d(m.dof());
-  for (int b = 0; b < m.dof(); ++b) d[b] = m.rotorInertia(b);
+  for (BodyIndex b(0); b < m.dof(); ++b) d[b] = m.rotorInertia(b);
   if (GetParam().options.rotor_inertia_fraction > 0) {
     EXPECT_GT(d.maxCoeff(), 0.0) << "the case should carry rotor inertias";
   }
@@ -139,10 +139,12 @@ TEST_P(RandomRobot, RotorInertiaAddsExactlyDOnTheDiagonal) {
   const State s = test::randomState(m, rng);
   EXPECT_MATRIX_NEAR(Eigen::MatrixXd(test::massMatrix(m, s.q) - test::massMatrix(bare, s.q)),
                      Eigen::MatrixXd(d.asDiagonal()), 3e-13);
-  // RNEA adds d q̈ and nothing else.
-  EXPECT_MATRIX_NEAR(Eigen::VectorXd(test::inverseDynamics(m, s.q, s.qd, s.qdd, test::standardGravity()) -
-                                     test::inverseDynamics(bare, s.q, s.qd, s.qdd, test::standardGravity())),
-                     Eigen::VectorXd(d.cwiseProduct(s.qdd)), 1e-12);
+  // RNEA adds d q̈ and nothing else (compared as torques, not as a difference of two large torques,
+  // whose rounding depends on the compiler's instruction order).
+  EXPECT_MATRIX_NEAR(test::inverseDynamics(m, s.q, s.qd, s.qdd, test::standardGravity()),
+                     Eigen::VectorXd(test::inverseDynamics(bare, s.q, s.qd, s.qdd, test::standardGravity()) +
+                                     d.cwiseProduct(s.qdd)),
+                     1e-12);
 }
 
 // --- ABA against CRBA + RNEA --------------------------------------------------------------------------
@@ -169,9 +171,9 @@ TEST_P(RandomRobot, AbaLeavesTheTrueBodyAccelerationsInTheWorkspace) {
   const State s = test::randomState(m, rng);
   Workspace<double> ws(m), ws_fk(m);
   Eigen::VectorXd qdd(m.dof());
-  aba(m, ws, s.q, s.qd, s.tau, test::standardGravity(), qdd);
-  forwardKinematics(m, ws_fk, s.q, s.qd, qdd);
-  for (int b = 0; b < m.dof(); ++b) EXPECT_MATRIX_NEAR(ws.a[b].toVector(), ws_fk.a[b].toVector(), 1e-12) << b;
+  ASSERT_TRUE(test::isOk(aba(m, ws, s.q, s.qd, s.tau, test::standardGravity(), qdd)));
+  ASSERT_TRUE(test::isOk(forwardKinematics(m, ws_fk, s.q, s.qd, qdd)));
+  for (BodyIndex b(0); b < m.dof(); ++b) EXPECT_MATRIX_NEAR(ws.a[b].toVector(), ws_fk.a[b].toVector(), 1e-12) << b;
 }
 
 // --- external wrenches and Jacobians together ---------------------------------------------------------
@@ -183,14 +185,14 @@ TEST_P(RandomRobot, ExternalWrenchActsThroughTheJacobianTransposeInEveryFrame) {
     const State s = test::randomState(m, rng);
     const Eigen::VectorXd tau_free = test::inverseDynamics(m, s.q, s.qd, s.qdd, test::standardGravity());
     // One wrench at a time, on links of every kind (trial 0: the last link, often a massless tool).
-    for (Frame frame : {Frame::Base, Frame::Link, Frame::LinkBaseAligned}) {
-      const int link = trial == 0 ? m.linkCount() - 1 : static_cast<int>(rng.uniform(0, 1) * m.linkCount());
+    for (ReferenceFrame frame : {ReferenceFrame::Base, ReferenceFrame::Link, ReferenceFrame::BaseAligned}) {
+      const LinkIndex link(trial == 0 ? m.linkCount() - 1 : static_cast<int>(rng.uniform(0, 1) * m.linkCount()));
       const Force<double> f(rng.vector3(-10, 10), rng.vector3(-10, 10));
       const LinkWrenches<double> w = {LinkWrench<double>{link, frame, f}};
       const Eigen::VectorXd tau = test::inverseDynamics(m, s.q, s.qd, s.qdd, test::standardGravity(), w);
       const test::Jacobian j = test::jacobianAt(m, s.q, link, frame);
       EXPECT_MATRIX_NEAR(tau, Eigen::VectorXd(tau_free - j.transpose() * f.toVector()), 1e-13)
-          << m.linkName(link) << " in " << frameName(frame);
+          << m.linkName(link) << " in " << referenceFrameName(frame);
     }
     // Several at once superpose.
     const LinkWrenches<double> all = test::randomWrenches(m, rng, 6);
@@ -214,7 +216,7 @@ TEST(ExternalWrench, PureForceOnTheTipOfThePlanar2RInEveryFrame) {
   const double l2 = 0.4;
   b.addJoint("tip_joint", JointType::Fixed, "link2", "tip", Transform<double>::fromTranslation(Eigen::Vector3d(l2, 0, 0)));
   const Model<double> model = b.build();
-  const int tip = model.linkIndex("tip");
+  const LinkIndex tip = model.linkIndex("tip");
   const Eigen::Vector2d q(0.4, -1.1), zero(0, 0);
   const double s1 = std::sin(q[0]), c1 = std::cos(q[0]), s12 = std::sin(q[0] + q[1]), c12 = std::cos(q[0] + q[1]);
   Eigen::Matrix2d jxy;  // d(x, y)/dq of the tip
@@ -227,11 +229,11 @@ TEST(ExternalWrench, PureForceOnTheTipOfThePlanar2RInEveryFrame) {
   const Force<double> in_aligned(f3, Eigen::Vector3d::Zero());
   const Force<double> in_link(r_tip.transpose() * f3, Eigen::Vector3d::Zero());
   const Force<double> in_base(f3, p_tip.cross(f3));  // moment about the root origin
-  for (const auto& [frame, f] : {std::pair{Frame::LinkBaseAligned, in_aligned}, std::pair{Frame::Link, in_link},
-                                 std::pair{Frame::Base, in_base}}) {
+  for (const auto& [frame, f] : {std::pair{ReferenceFrame::BaseAligned, in_aligned}, std::pair{ReferenceFrame::Link, in_link},
+                                 std::pair{ReferenceFrame::Base, in_base}}) {
     const Eigen::VectorXd tau = test::inverseDynamics(model, q, zero, zero, Eigen::Vector3d::Zero(),
                                                       {LinkWrench<double>{tip, frame, f}});
-    EXPECT_MATRIX_NEAR(tau, expected, 1e-13) << frameName(frame);
+    EXPECT_MATRIX_NEAR(tau, expected, 1e-13) << referenceFrameName(frame);
   }
 }
 
@@ -260,9 +262,9 @@ TEST_P(RandomRobot, GravityDoesWorkAtTheRateOfThePotentialEnergy) {
   Random rng(GetParam().seed + 8000);
   auto potential = [&](const Eigen::VectorXd& q) {
     Workspace<double> ws(m);
-    forwardKinematics(m, ws, q);
+    EXPECT_TRUE(test::isOk(forwardKinematics(m, ws, q)));
     double v = 0;
-    for (int b = 0; b < m.dof(); ++b) {
+    for (BodyIndex b(0); b < m.dof(); ++b) {
       const Transform<double> x = bodyPose(ws, b);
       v -= m.bodyInertia(b).mass() * test::standardGravity().dot(x.rotation() * m.bodyInertia(b).com() + x.translation());
     }
@@ -303,7 +305,7 @@ TEST(FixedJoints, MergedModelHasTheDynamicsOfTheUnmergedOneHeldAtZero) {
   const Model<double> full = chainWithHeavyLink(JointType::Revolute);
   ASSERT_EQ(merged.dof(), 3);
   ASSERT_EQ(full.dof(), 4);
-  ASSERT_EQ(full.jointName(2), "jx");
+  ASSERT_EQ(full.joint(full.jointOfBody(BodyIndex(2))).name, "jx");
   const int shared[] = {0, 1, 3};
   auto expand = [&](const Eigen::VectorXd& v) {
     Eigen::VectorXd x(4);
@@ -317,8 +319,8 @@ TEST(FixedJoints, MergedModelHasTheDynamicsOfTheUnmergedOneHeldAtZero) {
     const Eigen::MatrixXd m_full = test::massMatrix(full, expand(s.q));
     for (int a = 0; a < 3; ++a)
       for (int c = 0; c < 3; ++c) EXPECT_NEAR(m_merged(a, c), m_full(shared[a], shared[c]), 1e-13);
-    const LinkWrenches<double> w = {LinkWrench<double>{merged.linkIndex("heavy"), Frame::Link, Force<double>(rng.vector3(), rng.vector3())},
-                                    LinkWrench<double>{merged.linkIndex("tool"), Frame::Base, Force<double>(rng.vector3(), rng.vector3())}};
+    const LinkWrenches<double> w = {LinkWrench<double>{merged.linkIndex("heavy"), ReferenceFrame::Link, Force<double>(rng.vector3(), rng.vector3())},
+                                    LinkWrench<double>{merged.linkIndex("tool"), ReferenceFrame::Base, Force<double>(rng.vector3(), rng.vector3())}};
     LinkWrenches<double> w_full = w;
     for (auto& x : w_full) x.link = full.linkIndex(merged.linkName(x.link));
     const Eigen::VectorXd tau_merged = test::inverseDynamics(merged, s.q, s.qd, s.qdd, test::standardGravity(), w);
@@ -347,11 +349,11 @@ TEST(FixedJoints, WrenchOnALinkFixedToTheRootDoesNothing) {
   const Eigen::VectorXd q = Eigen::VectorXd::Constant(1, 0.3), qd = Eigen::VectorXd::Constant(1, -0.5);
   const Eigen::VectorXd qdd = Eigen::VectorXd::Constant(1, 2.0);
   const Eigen::VectorXd tau = test::inverseDynamics(m, q, qd, qdd, test::standardGravity());
-  for (Frame frame : {Frame::Base, Frame::Link, Frame::LinkBaseAligned}) {
+  for (ReferenceFrame frame : {ReferenceFrame::Base, ReferenceFrame::Link, ReferenceFrame::BaseAligned}) {
     const LinkWrenches<double> w = {LinkWrench<double>{m.linkIndex("pedestal"), frame, Force<double>(rng.vector3(), rng.vector3())}};
     EXPECT_MATRIX_NEAR(test::inverseDynamics(m, q, qd, qdd, test::standardGravity(), w), tau, 0.0);
   }
-  EXPECT_MATRIX_NEAR(test::jacobianAt(m, q, m.linkIndex("pedestal"), Frame::Base), test::Jacobian::Zero(6, 1), 0.0);
+  EXPECT_MATRIX_NEAR(test::jacobianAt(m, q, m.linkIndex("pedestal"), ReferenceFrame::Base), test::Jacobian::Zero(6, 1), 0.0);
 }
 
 }  // namespace

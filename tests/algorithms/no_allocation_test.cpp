@@ -1,13 +1,12 @@
-// The real-time calls allocate nothing once the Workspace exists: no operator new (counted) and no
-// Eigen heap allocation (EIGEN_RUNTIME_NO_MALLOC is defined for this whole executable, so an Eigen
-// allocation inside the guard would abort the test).
+// The real-time calls allocate nothing once the Workspace exists: no operator new and no malloc
+// (Eigen's heap), both counted by tests/support/no_allocation.cpp in every build type.
 
 #include <cstdio>
 #include <vector>
 
 #include <gtest/gtest.h>
 
-#include "algorithm_test_helpers.hpp"
+#include "support/algorithm_test_helpers.hpp"
 #include "support/no_allocation.hpp"
 
 namespace vereshchagin {
@@ -15,30 +14,27 @@ namespace {
 
 using test::countAllocations;
 
-static_assert(test::kChecksEigenAllocations, "algorithms_tests must be compiled with EIGEN_RUNTIME_NO_MALLOC");
+
+void* volatile g_sink = nullptr;  // keeps the positive controls' allocations observable (no heap elision)
 
 TEST(AlgorithmsNoAllocation, TheGuardSeesAllocations) {
   EXPECT_GT(countAllocations([] {
               std::vector<double> v(100, 1.0);
-              EXPECT_EQ(v.size(), 100u);
+              g_sink = v.data();
             }),
             0u);
   EXPECT_EQ(countAllocations([] {}), 0u);
 }
 
-TEST(AlgorithmsNoAllocationDeathTest, TheGuardForbidsEigenHeapAllocations) {
-#ifdef NDEBUG
-  GTEST_SKIP() << "Eigen's allocation check is an eigen_assert, disabled by NDEBUG";
-#endif
-  ::testing::FLAGS_gtest_death_test_style = "threadsafe";
-  EXPECT_DEATH(
-      {
-        test::NoAllocationGuard guard;
-        Eigen::VectorXd v = Eigen::VectorXd::Ones(64);
-        guard.stop();
-        std::printf("%g\n", v.sum());
-      },
-      "");
+TEST(AlgorithmsNoAllocation, TheGuardSeesEigenHeapAllocations) {
+  if (!test::countsMalloc()) GTEST_SKIP() << "this platform's malloc cannot be counted (not glibc, no sanitizer)";
+  double sum = 0.0;
+  EXPECT_GE(countAllocations([&sum] {
+              Eigen::VectorXd v = Eigen::VectorXd::Ones(64);
+              sum = v.sum();
+            }),
+            1u);
+  EXPECT_EQ(sum, 64.0);
 }
 
 class AlgorithmsNoAllocation : public ::testing::TestWithParam<bool> {};
@@ -58,35 +54,41 @@ TEST_P(AlgorithmsNoAllocation, AlgorithmsAllocateNothingAfterTheWorkspaceExists)
   const Eigen::Vector3d gravity = test::standardGravity();
   const LinkWrenches<double> no_wrenches;
   const LinkWrenches<double> wrenches = test::randomWrenches(model, rng, 6);
-  const int tool = model.linkIndex("tool_1");
+  const LinkIndex tool = model.linkIndex("tool_1");
 
   Workspace<double> ws(model);
   Eigen::VectorXd tau(n), qdd(n);
   Eigen::MatrixXd mass(n, n);
-  Matrix6X<double> jacobian(6, n);
+  Eigen::MatrixXd jacobian(6, n);
   Motion<double> jdqd, velocity, acceleration;
   Transform<double> pose;
+  // The statuses are kept and checked after the guarded region (a gtest assertion allocates).
+  constexpr int kCalls = 16;
+  Status status[kCalls];
+  int calls = 0;
 
   const std::size_t count = countAllocations([&] {
-    forwardKinematics(model, ws, s.q);
-    forwardKinematics(model, ws, s.q, s.qd);
-    forwardKinematics(model, ws, s.q, s.qd, s.qdd);
+    status[calls++] = forwardKinematics(model, ws, s.q);
+    status[calls++] = forwardKinematics(model, ws, s.q, s.qd);
+    status[calls++] = forwardKinematics(model, ws, s.q, s.qd, s.qdd);
     pose = linkPose(model, ws, tool);
-    for (Frame frame : {Frame::Base, Frame::Link, Frame::LinkBaseAligned}) {
-      linkJacobian(model, ws, tool, frame, jacobian);
-      jdqd = linkJacobianDotTimesQd(model, ws, tool, frame);
+    for (ReferenceFrame frame : {ReferenceFrame::Base, ReferenceFrame::Link, ReferenceFrame::BaseAligned}) {
+      status[calls++] = linkJacobian(model, ws, tool, frame, jacobian);
+      status[calls++] = linkJacobianDotTimesQd(model, ws, tool, frame, jdqd);
       velocity = linkVelocity(model, ws, tool, frame);
       acceleration = linkAcceleration(model, ws, tool, frame, AccelerationKind::Classical);
     }
-    rnea(model, ws, s.q, s.qd, s.qdd, gravity, tau);
-    rnea(model, ws, s.q, s.qd, s.qdd, gravity, no_wrenches, tau);
-    rnea(model, ws, s.q, s.qd, s.qdd, gravity, wrenches, tau);
-    crba(model, ws, s.q, mass);
-    aba(model, ws, s.q, s.qd, s.tau, gravity, qdd);
-    aba(model, ws, s.q, s.qd, s.tau, gravity, no_wrenches, qdd);
-    aba(model, ws, s.q, s.qd, s.tau, gravity, wrenches, qdd);
+    status[calls++] = rnea(model, ws, s.q, s.qd, s.qdd, gravity, tau);
+    status[calls++] = rnea(model, ws, s.q, s.qd, s.qdd, gravity, no_wrenches, tau);
+    status[calls++] = rnea(model, ws, s.q, s.qd, s.qdd, gravity, wrenches, tau);
+    status[calls++] = crba(model, ws, s.q, mass);
+    status[calls++] = aba(model, ws, s.q, s.qd, s.tau, gravity, qdd);
+    status[calls++] = aba(model, ws, s.q, s.qd, s.tau, gravity, no_wrenches, qdd);
+    status[calls++] = aba(model, ws, s.q, s.qd, s.tau, gravity, wrenches, qdd);
   });
   EXPECT_EQ(count, 0u);
+  ASSERT_EQ(calls, kCalls);
+  for (int k = 0; k < kCalls; ++k) EXPECT_TRUE(test::isOk(status[k])) << "call " << k;
   // The calls did real work (the outputs are those of fresh workspaces).
   EXPECT_TRUE(qdd.isApprox(test::forwardDynamics(model, s.q, s.qd, s.tau, gravity, wrenches), 1e-12));
   EXPECT_TRUE(mass.isApprox(test::massMatrix(model, s.q), 1e-14));

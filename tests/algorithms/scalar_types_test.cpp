@@ -11,7 +11,7 @@
 
 #include <gtest/gtest.h>
 
-#include "algorithm_test_helpers.hpp"
+#include "support/algorithm_test_helpers.hpp"
 #include "support/matrix_compare.hpp"
 
 namespace vereshchagin {
@@ -41,9 +41,9 @@ TEST(FloatScalar, RneaCrbaAbaAgreeWithDouble) {
     const Eigen::Vector3f g = test::standardGravity().cast<float>();
     Eigen::VectorXf tau_f(n), qdd_f(n);
     Eigen::MatrixXf mass_f(n, n);
-    rnea(mf, ws, q, qd, qdd, g, wf, tau_f);
-    aba(mf, ws, q, qd, tau, g, wf, qdd_f);
-    crba(mf, ws, q, mass_f);
+    ASSERT_TRUE(test::isOk(rnea(mf, ws, q, qd, qdd, g, wf, tau_f)));
+    ASSERT_TRUE(test::isOk(aba(mf, ws, q, qd, tau, g, wf, qdd_f)));
+    ASSERT_TRUE(test::isOk(crba(mf, ws, q, mass_f)));
     const Eigen::VectorXd tau_d = test::inverseDynamics(md, s.q, s.qd, s.qdd, test::standardGravity(), wd);
     const Eigen::VectorXd qdd_d = test::forwardDynamics(md, s.q, s.qd, s.tau, test::standardGravity(), wd);
     // Inputs rounded to float (relative 6e-8) and a few hundred operations: seen up to 2e-6 relative.
@@ -66,7 +66,7 @@ TEST(AutoDiffScalar, AbaDerivativeMatchesFiniteDifferences) {
   ASSERT_EQ(ma.dof(), 3);
   ASSERT_EQ(md.dof(), 3);
   test::Random rng(72);
-  const LinkWrenches<double> wd = {LinkWrench<double>{3, Frame::LinkBaseAligned, Force<double>(rng.vector3(-5, 5), rng.vector3(-5, 5))}};
+  const LinkWrenches<double> wd = {LinkWrench<double>{LinkIndex(3), ReferenceFrame::BaseAligned, Force<double>(rng.vector3(-5, 5), rng.vector3(-5, 5))}};
   LinkWrenches<AD> wa;
   for (const auto& w : wd) wa.push_back(LinkWrench<AD>{w.link, w.frame, w.wrench.cast<AD>()});
   Workspace<AD> ws(ma);
@@ -79,7 +79,7 @@ TEST(AutoDiffScalar, AbaDerivativeMatchesFiniteDifferences) {
       tau[i] = AD(s.tau[i]);
     }
     const Vector3<AD> g = test::standardGravity().cast<AD>();
-    aba(ma, ws, q, qd, tau, g, wa, qdd);
+    ASSERT_TRUE(test::isOk(aba(ma, ws, q, qd, tau, g, wa, qdd)));
 
     Eigen::Matrix3d jac_ad, jac_fd;
     Eigen::Vector3d value;

@@ -70,7 +70,7 @@ cli_test(info.tree ARGS info robots/torso_two_arms.urdf EXIT 0
                     "prismatic" "[0 0.6 0.8]" "8   right_wrist_joint")
 
 # --- solving ---------------------------------------------------------------------------------------
-# The reference case (DESIGN.md §6): KUKA stretched, tool fully constrained -> rank 3 of 6.
+# The reference case (docs/singularity.md, "The KUKA example"): KUKA stretched, tool fully constrained -> rank 3 of 6.
 cli_test(solve.kuka_singular ARGS solve ${kuka} ${tasks}/kuka_singular.json EXIT 0
          JSON ". keys joints,policy,qdd,tau_constraint,tau_command,nu,constraint_wrenches,link_accelerations,singularity"
               "singularity keys constraints,rank,status,singular_values,condition_number,lost_combinations,lost_directions,unmet,rank_by_joint,singular_values_source,inverse_effective_masses,lost_in_words,thresholds"
@@ -129,7 +129,7 @@ cli_test(solve.external_wrench ARGS solve robots/planar_2r.urdf ${tasks}/planar_
               "tau_constraint.0 in -1e-12,1e-12" "singularity.constraints = 0" "singularity.rank = 0"
               "singularity.status = full_rank" "singularity.singular_values # 0" "singularity.lost_combinations # 0"
               "singularity.rank_by_joint # 2")
-# KDL's VereshchaginTest (orocos_kdl solvertest.cpp; reference/kdl.md §5.3), read from standard input.
+# KDL's VereshchaginTest (orocos_kdl tests/solvertest.cpp), read from standard input.
 cli_test(solve.kdl_vereshchagin_test ARGS solve robots/kuka_lwr_kdl.urdf - --allow-nonphysical-inertia
          INPUT ${PROJECT_SOURCE_DIR}/${tasks}/kdl_vereshchagin_test.json EXIT 0
          JSON "qdd.0 in 573.3893,573.3905" "qdd.6 in 1443.9170,1443.9200" "nu.0 in 669692.6,669694.0"

@@ -1,3 +1,2 @@
-vereshchagin_add_test_executable(diagnostics_tests
-  SOURCES diagnostics_test.cpp
-  LIBRARIES vereshchagin::urdf)
+# The singularity report: rank agreement with the Jacobian, lost directions per set, words.
+vereshchagin_add_test_executable(diagnostics_tests SOURCES diagnostics_test.cpp)

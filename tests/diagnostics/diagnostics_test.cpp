@@ -12,13 +12,15 @@
 #include <Eigen/SVD>
 
 #include "support/random.hpp"
+#include "support/status_assertions.hpp"
+#include "vereshchagin/diagnostics/words.hpp"
 #include "vereshchagin/io/urdf.hpp"
-#include "vereshchagin/model/random_model.hpp"
-#include "vereshchagin/vereshchagin.hpp"
+#include "vereshchagin/precompiled.hpp"
 
 namespace {
 
 using namespace vereshchagin;
+using test::isOk;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
@@ -26,7 +28,7 @@ const Vector3<double> kGravity(0, 0, -9.81);
 
 Model<double> kuka() { return loadUrdfFile(std::string(VERESHCHAGIN_SOURCE_DIR) + "/robots/kuka_lwr.urdf"); }
 
-AccelerationConstraint<double> constraintSet(int link, Frame frame, const MatrixXd& directions) {
+AccelerationConstraint<double> constraintSet(LinkIndex link, ReferenceFrame frame, const MatrixXd& directions) {
   AccelerationConstraint<double> c;
   c.link = link;
   c.frame = frame;
@@ -38,12 +40,12 @@ AccelerationConstraint<double> constraintSet(int link, Frame frame, const Matrix
 // Jc = AᵀJ, every set's rows in order.
 MatrixXd constraintJacobian(const Model<double>& model, const VectorXd& q, const AccelerationConstraints<double>& sets) {
   Workspace<double> ws(model);
-  forwardKinematics(model, ws, q);
+  EXPECT_TRUE(isOk(forwardKinematics(model, ws, q)));
   MatrixXd jc(constraintRowCount(sets), model.dof());
   MatrixXd j(6, model.dof());
   int row = 0;
   for (const auto& s : sets) {
-    linkJacobian(model, ws, s.link, s.frame, j);
+    EXPECT_TRUE(isOk(linkJacobian(model, ws, s.link, s.frame, j)));
     jc.middleRows(row, s.directions.cols()) = s.directions.transpose() * j;
     row += static_cast<int>(s.directions.cols());
   }
@@ -93,14 +95,14 @@ Case makeCase(int index, const Model<double>& lwr) {
   c.q = rng.matrix(n, 1, -2.0, 2.0);
   c.qd = rng.matrix(n, 1);
   c.tau = rng.matrix(n, 1);
-  const Frame frames[3] = {Frame::Base, Frame::Link, Frame::LinkBaseAligned};
-  const Frame frame = frames[index % 3];
-  const int tip = model.linkCount() - 1;
+  const ReferenceFrame frames[3] = {ReferenceFrame::Base, ReferenceFrame::Link, ReferenceFrame::BaseAligned};
+  const ReferenceFrame frame = frames[index % 3];
+  const LinkIndex tip(model.linkCount() - 1);
   if (kind == 0) {
     const int m = 1 + index % 8;
     c.sets.push_back(constraintSet(tip, frame, rng.matrix(6, m)));
     if (index % 5 == 0 && model.linkCount() > 3)  // a second set on an intermediate link
-      c.sets.push_back(constraintSet(model.linkCount() / 2, frame, rng.matrix(6, 2)));
+      c.sets.push_back(constraintSet(LinkIndex(model.linkCount() / 2), frame, rng.matrix(6, 2)));
   } else if (kind == 1) {
     MatrixXd a = rng.matrix(6, 4);
     a.col(3) = 0.5 * a.col(0) - 2.0 * a.col(1);  // exactly dependent
@@ -115,7 +117,7 @@ Case makeCase(int index, const Model<double>& lwr) {
     const int rows = 3 + index % 4;
     MatrixXd a = MatrixXd::Identity(6, 6).leftCols(rows);
     if (index % 2) a = MatrixXd::Identity(6, 6).rightCols(rows);
-    const int link = (index / 6) % 2 ? lwr.linkIndex("tool0") : lwr.linkIndex("link_7");
+    const LinkIndex link = (index / 6) % 2 ? lwr.linkIndex("tool0") : lwr.linkIndex("link_7");
     c.sets.push_back(constraintSet(link, frame, a));
   }
   for (auto& s : c.sets) s.acceleration_energy = rng.matrix(s.directions.cols(), 1);
@@ -139,7 +141,7 @@ RankTally tallyRanks(int count) {
       continue;
     }
     HybridDynamics<double, Policy> solver(c.model, constraintRowCount(c.sets));
-    EXPECT_EQ(solver.compute(c.q, c.qd, c.tau, kGravity, {}, c.sets), SolveStatus::Success);
+    EXPECT_TRUE(isOk(solver.compute(c.q, c.qd, c.tau, kGravity, {}, c.sets)));
     const int rank = solver.policy().rank();
     if (rank == truth) ++t.agree;
     if (rank > truth) ++t.reported_higher;
@@ -183,15 +185,24 @@ TEST(RankAgreement, LdltRankOneFalseNegativesAreCountedAndRare) {
 template <typename Policy>
 class KukaStretched : public ::testing::Test {};
 using Policies = ::testing::Types<Svd<double>, LdltRankOne<double>, Rrqr<double>>;
-TYPED_TEST_SUITE(KukaStretched, Policies);
+/// Test names read "KukaStretched/Svd.…".
+struct PolicyTypeName {
+  template <typename P>
+  static std::string GetName(int) {
+    if (std::is_same<P, Svd<double>>::value) return "Svd";
+    if (std::is_same<P, LdltRankOne<double>>::value) return "LdltRankOne";
+    return "Rrqr";
+  }
+};
+TYPED_TEST_SUITE(KukaStretched, Policies, PolicyTypeName);
 
 // The report's case: the arm stretched along z, the end effector fully constrained.
 TYPED_TEST(KukaStretched, RankThreeOfSixWithTheReportedLostSubspace) {
   const Model<double> model = kuka();
-  AccelerationConstraints<double> sets{constraintSet(model.linkIndex("link_7"), Frame::LinkBaseAligned, MatrixXd::Identity(6, 6))};
+  AccelerationConstraints<double> sets{constraintSet(model.linkIndex("link_7"), ReferenceFrame::BaseAligned, MatrixXd::Identity(6, 6))};
   HybridDynamics<double, TypeParam> solver(model, 6);
   const VectorXd zero = VectorXd::Zero(model.dof());
-  ASSERT_EQ(solver.compute(zero, zero, zero, kGravity, {}, sets), SolveStatus::Success);
+  ASSERT_TRUE(isOk(solver.compute(zero, zero, zero, kGravity, {}, sets)));
   const SingularityReport<double> report = singularityReport(solver, sets);
   EXPECT_EQ(report.constraints, 6);
   EXPECT_EQ(report.rank, 3);
@@ -216,7 +227,7 @@ TYPED_TEST(KukaStretched, RankThreeOfSixWithTheReportedLostSubspace) {
   ASSERT_EQ(report.lost_directions.size(), 3u);
   for (const auto& lost : report.lost_directions) {
     EXPECT_EQ(lost.link, model.linkIndex("link_7"));
-    EXPECT_EQ(lost.frame, Frame::LinkBaseAligned);
+    EXPECT_EQ(lost.frame, ReferenceFrame::BaseAligned);
     EXPECT_NEAR(lost.wrench.toVector().norm(), 1.0, 1e-12);
   }
   // Per set: the one set lost that subspace, named in words.
@@ -234,7 +245,7 @@ TYPED_TEST(KukaStretched, ForcesAlongLostDirectionsProduceNoJointTorque) {
   for (int i = 0; i < 120; ++i) {
     const Case c = makeCase(i, lwr);
     HybridDynamics<double, TypeParam> solver(c.model, constraintRowCount(c.sets));
-    ASSERT_EQ(solver.compute(c.q, c.qd, c.tau, kGravity, {}, c.sets), SolveStatus::Success);
+    ASSERT_TRUE(isOk(solver.compute(c.q, c.qd, c.tau, kGravity, {}, c.sets)));
     const SingularityReport<double> report = singularityReport(solver, c.sets);
     if (report.lost_combinations.cols() == 0) continue;
     const MatrixXd jc = constraintJacobian(c.model, c.q, c.sets);
@@ -255,12 +266,12 @@ TYPED_TEST(KukaStretched, UnmetIsZeroForFeasibleTasks) {
     test::Random rng(5000u + static_cast<std::uint32_t>(i));
     const VectorXd qdd = rng.matrix(c.model.dof(), 1);
     Workspace<double> ws(c.model);
-    forwardKinematics(c.model, ws, c.q, c.qd, qdd);
+    ASSERT_TRUE(isOk(forwardKinematics(c.model, ws, c.q, c.qd, qdd)));
     for (auto& s : c.sets)
       for (int k = 0; k < s.directions.cols(); ++k)
         s.acceleration_energy[k] = s.directions.col(k).dot(linkAcceleration(c.model, ws, s.link, s.frame, s.kind).toVector());
     HybridDynamics<double, TypeParam> solver(c.model, constraintRowCount(c.sets));
-    ASSERT_EQ(solver.compute(c.q, c.qd, c.tau, kGravity, {}, c.sets), SolveStatus::Success);
+    ASSERT_TRUE(isOk(solver.compute(c.q, c.qd, c.tau, kGravity, {}, c.sets)));
     double b_scale = 1.0;
     for (const auto& s : c.sets) b_scale = std::max(b_scale, s.acceleration_energy.cwiseAbs().maxCoeff());
     EXPECT_LT(solver.unmet().cwiseAbs().maxCoeff(), 1e-6 * b_scale) << "case " << i;
@@ -278,7 +289,7 @@ struct WalkStep {
 template <typename Policy>
 std::vector<WalkStep> elbowWalk(bool damped) {
   const Model<double> model = kuka();
-  AccelerationConstraints<double> sets{constraintSet(model.linkIndex("link_7"), Frame::LinkBaseAligned, MatrixXd::Identity(6, 6))};
+  AccelerationConstraints<double> sets{constraintSet(model.linkIndex("link_7"), ReferenceFrame::BaseAligned, MatrixXd::Identity(6, 6))};
   HybridDynamics<double, Policy> solver(model, 6);
   CouplingThresholds<double> thresholds;
   thresholds.damped = damped;
@@ -288,7 +299,7 @@ std::vector<WalkStep> elbowWalk(bool damped) {
   qd[3] = 0.5;
   for (double eps = 1e-1; eps > 1e-9; eps /= std::pow(10.0, 1.0 / 64)) {  // 64 steps a decade
     q << 0.3, 0.6, 0.2, eps, 0.4, 0.7, 0.1;
-    EXPECT_EQ(solver.compute(q, qd, VectorXd::Zero(7), kGravity, {}, sets), SolveStatus::Success);
+    EXPECT_TRUE(isOk(solver.compute(q, qd, VectorXd::Zero(7), kGravity, {}, sets)));
     steps.push_back({eps, solver.jointAccelerations(), solver.constraintForces(), solver.tauConstraint()});
   }
   return steps;
@@ -344,8 +355,8 @@ VectorXd torsoPose(double waist, bool singular) {
 // Set 0: the left gripper keeps its orientation (angular rows); set 1: the right gripper holds its
 // position (linear rows); both in base_aligned.
 AccelerationConstraints<double> grippers(const Model<double>& model) {
-  return {constraintSet(model.linkIndex("left_tool0"), Frame::LinkBaseAligned, MatrixXd::Identity(6, 6).rightCols(3)),
-          constraintSet(model.linkIndex("right_tool0"), Frame::LinkBaseAligned, MatrixXd::Identity(6, 6).leftCols(3))};
+  return {constraintSet(model.linkIndex("left_tool0"), ReferenceFrame::BaseAligned, MatrixXd::Identity(6, 6).rightCols(3)),
+          constraintSet(model.linkIndex("right_tool0"), ReferenceFrame::BaseAligned, MatrixXd::Identity(6, 6).leftCols(3))};
 }
 
 template <typename Policy>
@@ -353,18 +364,18 @@ SingularityReport<double> torsoReport(const Model<double>& model, const VectorXd
                                       const AccelerationConstraints<double>& sets) {
   HybridDynamics<double, Policy> solver(model, constraintRowCount(sets));
   const VectorXd zero = VectorXd::Zero(model.dof());
-  EXPECT_EQ(solver.compute(q, zero, zero, kGravity, {}, sets), SolveStatus::Success);
+  EXPECT_TRUE(isOk(solver.compute(q, zero, zero, kGravity, {}, sets)));
   return singularityReport(solver, sets);
 }
 
 template <typename Policy>
 class TorsoPerSet : public ::testing::Test {};
-TYPED_TEST_SUITE(TorsoPerSet, Policies);
+TYPED_TEST_SUITE(TorsoPerSet, Policies, PolicyTypeName);
 
 TYPED_TEST(TorsoPerSet, TheFoldedLeftArmLosesOneDirectionOfItsOwnSetOnly) {
   const Model<double> model = torso();
   const AccelerationConstraints<double> sets = grippers(model);
-  const int left = model.linkIndex("left_tool0");
+  const LinkIndex left = model.linkIndex("left_tool0");
 
   // Regular: nothing lost.
   const SingularityReport<double> regular = torsoReport<TypeParam>(model, torsoPose(0.0, false), sets);
@@ -383,7 +394,7 @@ TYPED_TEST(TorsoPerSet, TheFoldedLeftArmLosesOneDirectionOfItsOwnSetOnly) {
   const LostOnSet<double>& lost = r.lost_by_set[0];
   EXPECT_EQ(lost.constraint, 0);
   EXPECT_EQ(lost.link, left);
-  EXPECT_EQ(lost.frame, Frame::LinkBaseAligned);
+  EXPECT_EQ(lost.frame, ReferenceFrame::BaseAligned);
   ASSERT_EQ(lost.rows.rows(), 3);
   ASSERT_EQ(lost.rows.cols(), 1);
   ASSERT_EQ(lost.wrenches.cols(), 1);
@@ -422,7 +433,7 @@ TYPED_TEST(TorsoPerSet, SharedAndRedundantRows) {
   const Model<double> model = torso();
   const VectorXd q = torsoPose(0.0, false);
   AccelerationConstraints<double> shared = grippers(model);
-  shared.push_back(constraintSet(model.linkIndex("left_tool0"), Frame::LinkBaseAligned, MatrixXd::Identity(6, 6).col(4)));
+  shared.push_back(constraintSet(model.linkIndex("left_tool0"), ReferenceFrame::BaseAligned, MatrixXd::Identity(6, 6).col(4)));
   const SingularityReport<double> a = torsoReport<TypeParam>(model, q, shared);
   EXPECT_EQ(a.rank, 6);
   ASSERT_EQ(a.lost_by_set.size(), 2u);
@@ -430,11 +441,22 @@ TYPED_TEST(TorsoPerSet, SharedAndRedundantRows) {
   EXPECT_EQ(a.lost_by_set[1].constraint, 2);
   EXPECT_EQ(a.lost_by_set[0].words, "angular y");
   EXPECT_EQ(a.lost_by_set[1].words, "angular y");
+  // The one lost combination (set 0's angular-y row against set 2's, over √2) puts a real wrench on
+  // both sets: each is reported, with half of its unit norm squared, and named.
+  ASSERT_EQ(a.lost_directions.size(), 2u);
+  EXPECT_EQ(a.lost_directions[0].constraint, 0);
+  EXPECT_EQ(a.lost_directions[1].constraint, 2);
+  for (const auto& d : a.lost_directions) {
+    EXPECT_EQ(d.direction, 0);
+    EXPECT_EQ(d.link, model.linkIndex("left_tool0"));
+    EXPECT_NEAR(d.wrench.toVector().norm(), std::sqrt(0.5), 1e-9);
+    EXPECT_EQ(axisName(d.wrench.toVector()), "angular y");
+  }
 
   AccelerationConstraints<double> redundant = grippers(model);
   MatrixXd twice(6, 2);
   twice << 1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0;
-  redundant[1] = constraintSet(model.linkIndex("right_tool0"), Frame::LinkBaseAligned, twice);
+  redundant[1] = constraintSet(model.linkIndex("right_tool0"), ReferenceFrame::BaseAligned, twice);
   const SingularityReport<double> b = torsoReport<TypeParam>(model, q, redundant);
   EXPECT_EQ(b.rank, 4);
   ASSERT_EQ(b.lost_by_set.size(), 1u);
@@ -442,6 +464,129 @@ TYPED_TEST(TorsoPerSet, SharedAndRedundantRows) {
   EXPECT_EQ(b.lost_by_set[0].rows.cols(), 1);
   EXPECT_EQ(b.lost_by_set[0].wrenches.cols(), 0);
   EXPECT_EQ(b.lost_by_set[0].words, "redundant rows (no wrench direction lost)");
+  // The lost combination is set 1's row 0 against its row 1: the wrench it puts on right_tool0 is zero
+  // to rounding, and lost_directions now reports it as exactly zero, which axisName names as nothing.
+  // (No test asserted the old behaviour, where the rounding residue was kept and, axisName being
+  // scale-invariant, could be named as an axis such as "linear x".)
+  int on_redundant_set = 0;
+  for (const auto& d : b.lost_directions) {
+    if (d.constraint != 1) continue;
+    ++on_redundant_set;
+    EXPECT_EQ(d.link, model.linkIndex("right_tool0"));
+    EXPECT_EQ(d.frame, ReferenceFrame::BaseAligned);
+    EXPECT_TRUE(d.wrench.toVector().isZero(0.0)) << d.wrench.toVector().transpose();
+    EXPECT_EQ(axisName(d.wrench.toVector()), "");
+  }
+  EXPECT_EQ(on_redundant_set, 1);
+}
+
+// --- rank_by_joint ---------------------------------------------------------------------------------
+
+// rank_by_joint is accumulated in one inward pass; it must give what the definition gives: for each
+// body, the rank (same thresholds, same rule) of the sum of the rank-one terms of the bodies of its
+// subtree on the subtree's columns, each subtree summed on its own (as the report computed it before).
+template <typename Policy>
+std::vector<int> rankByJointPerSubtree(const HybridDynamics<double, Policy>& solver) {
+  const Model<double>& model = solver.model();
+  std::vector<int> ranks(model.dof(), 0);
+  const MatrixXd& w = solver.couplingTerms();
+  const VectorXd& d = solver.jointArticulatedInertias();
+  for (BodyIndex i(0); i < model.dof(); ++i) {
+    const int cb = solver.subtreeColumnBegin(i), cc = solver.subtreeColumnEnd(i) - cb;
+    if (cc == 0) continue;
+    MatrixXd partial = MatrixXd::Zero(cc, cc);
+    for (BodyIndex j = i; j < solver.subtreeBodyEnd(i); ++j)
+      partial += w.col(j).segment(cb, cc) * w.col(j).segment(cb, cc).transpose() / d[j];
+    ranks[i] = detail::scaledRank(partial, solver.policy().thresholds());
+  }
+  return ranks;
+}
+
+template <typename Policy>
+class RankByJoint : public ::testing::Test {};
+TYPED_TEST_SUITE(RankByJoint, Policies, PolicyTypeName);
+
+TYPED_TEST(RankByJoint, OneInwardPassEqualsEachSubtreeSummedOnItsOwn) {
+  const Model<double> lwr = kuka();
+  int compared = 0, with_loss = 0;
+  for (int i = 0; i < 300; ++i) {
+    const Case c = makeCase(i, lwr);
+    HybridDynamics<double, TypeParam> solver(c.model, constraintRowCount(c.sets));
+    ASSERT_TRUE(isOk(solver.compute(c.q, c.qd, c.tau, kGravity, {}, c.sets)));
+    const SingularityReport<double> report = singularityReport(solver, c.sets);
+    ASSERT_EQ(static_cast<int>(report.rank_by_joint.size()), c.model.dof());
+    EXPECT_EQ(report.rank_by_joint, rankByJointPerSubtree(solver)) << "case " << i;
+    ++compared;
+    with_loss += report.rank < report.constraints ? 1 : 0;
+  }
+  EXPECT_EQ(compared, 300);
+  EXPECT_GT(with_loss, 30);
+}
+
+TYPED_TEST(RankByJoint, TorsoBranchesAreRankedSeparately) {
+  // Sets on two branches of a tree (the inward pass must not mix their column blocks), in both orders,
+  // regular and singular, and with shared and repeated rows.
+  const Model<double> model = torso();
+  const AccelerationConstraints<double> sets = grippers(model);
+  const AccelerationConstraints<double> swapped{sets[1], sets[0]};
+  const AccelerationConstraints<double> shared{
+      sets[0], sets[1],
+      constraintSet(model.linkIndex("left_tool0"), ReferenceFrame::BaseAligned, MatrixXd::Identity(6, 6).col(4))};
+  for (const auto* task : {&sets, &swapped, &shared}) {
+    for (const double waist : {0.0, 0.3}) {
+      for (const bool singular : {false, true}) {
+        SCOPED_TRACE(::testing::Message() << "sets " << task->size() << ", waist " << waist
+                                          << ", singular " << singular);
+        HybridDynamics<double, TypeParam> solver(model, constraintRowCount(*task));
+        const VectorXd zero = VectorXd::Zero(model.dof());
+        ASSERT_TRUE(isOk(solver.compute(torsoPose(waist, singular), zero, zero, kGravity, {}, *task)));
+        const SingularityReport<double> report = singularityReport(solver, *task);
+        EXPECT_EQ(report.rank_by_joint, rankByJointPerSubtree(solver));
+      }
+    }
+  }
+  // docs/singularity.md: "rank_by_joint: waist 5 | left arm 2 2 1 1 | right arm 3 3 2 1".
+  const SingularityReport<double> r = torsoReport<TypeParam>(model, torsoPose(0.0, true), sets);
+  const std::vector<int> expected{5, 2, 2, 1, 1, 3, 3, 2, 1};
+  EXPECT_EQ(r.rank_by_joint, expected);
+}
+
+// --- words -----------------------------------------------------------------------------------------
+
+TEST(Words, AxisNameNamesCoordinateAxesAndNothingElse) {
+  Vector6<double> v = Vector6<double>::Zero();
+  EXPECT_EQ(axisName(v), "");  // the zero vector is no direction
+  v[2] = -3.0;
+  EXPECT_EQ(axisName(v), "linear z");
+  v[4] = 1e-9;  // within the tolerance of an axis
+  EXPECT_EQ(axisName(v), "linear z");
+  v << 0, 0, 0, 0, 0.6, 0.8;
+  EXPECT_EQ(axisName(v), "");
+  v << 0, 0, 0, 0, 0, 2.0;
+  EXPECT_EQ(axisName(v), "angular z");
+  // Scale does not matter: a rounding residue along an axis would be named like the axis, which is
+  // why the report makes such wrenches exactly zero.
+  Vector6<double> tiny = Vector6<double>::Zero();
+  tiny[0] = 1e-17;
+  EXPECT_EQ(axisName(tiny), "linear x");
+}
+
+TEST(Words, SubspacesInWordsOrAsVectors) {
+  using Basis = Eigen::Matrix<double, 6, Eigen::Dynamic>;
+  EXPECT_EQ(subspaceInWords(Basis(6, 0)), "none");
+  EXPECT_EQ(describeSubspace(Basis(6, 0)), "none");
+  Basis axes(6, 2);
+  axes << MatrixXd::Identity(6, 6).col(1), -MatrixXd::Identity(6, 6).col(3);
+  EXPECT_EQ(subspaceInWords(axes), "linear y, angular x");
+  bool aligned = false;
+  EXPECT_EQ(describeSubspace(axes, &aligned), "linear y, angular x");
+  EXPECT_TRUE(aligned);
+  Basis turned = Basis::Zero(6, 1);
+  turned(3, 0) = -std::cos(0.3);
+  turned(4, 0) = -std::sin(0.3);
+  EXPECT_EQ(subspaceInWords(turned), "");
+  EXPECT_EQ(describeSubspace(turned, &aligned), "[0 0 0 0.955 0.296 0]");  // sign: largest entry positive
+  EXPECT_FALSE(aligned);
 }
 
 }  // namespace

@@ -16,6 +16,8 @@ run_step("install into ${prefix}" ${CMAKE_COMMAND} --install "${BUILD_DIR}" --pr
 run_step("configure consumer"
   ${CMAKE_COMMAND} -S "${CONSUMER_SOURCE_DIR}" -B "${WORK_DIR}/build"
   -DCMAKE_CXX_COMPILER=${CXX_COMPILER}
+  "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}"
+  "-DCMAKE_EXE_LINKER_FLAGS=${LINKER_FLAGS}"
   -DCMAKE_PREFIX_PATH=${prefix}
   -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF
   -DEXPECTED_PREFIX=${prefix}

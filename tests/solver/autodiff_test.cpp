@@ -23,7 +23,7 @@
 
 #include <gtest/gtest.h>
 
-#include "solver_test_support.hpp"
+#include "support/solver_test_support.hpp"
 #include "support/matrix_compare.hpp"
 
 namespace vereshchagin {
@@ -47,9 +47,9 @@ void checkDerivative(const char* policy_name) {
   ASSERT_EQ(n, 4);
   test::Random rng(82);
   test::Problem p = test::randomState(md, rng, 2);
-  p.constraints = {test::randomConstraintSet(rng, md.linkIndex("tool_1"), 1, Frame::Link, AccelerationKind::Spatial,
+  p.constraints = {test::randomConstraintSet(rng, md.linkIndex("tool_1"), 1, ReferenceFrame::Link, AccelerationKind::Spatial,
                                              true),
-                   test::randomConstraintSet(rng, md.linkIndex("link_3"), 1, Frame::LinkBaseAligned,
+                   test::randomConstraintSet(rng, md.linkIndex("link_3"), 1, ReferenceFrame::BaseAligned,
                                              AccelerationKind::Classical, false)};
   const test::Oracle oracle = test::kktOracle(md, p);
   ASSERT_EQ(oracle.rank, 2);
@@ -89,7 +89,7 @@ void checkDerivative(const char* policy_name) {
   }
 
   HybridDynamics<ADX, ADPolicy> solver(ma, 2);
-  ASSERT_EQ(solver.compute(q, qd, tau, gravity, wrenches, constraints), SolveStatus::Success);
+  ASSERT_TRUE(test::isOk(solver.compute(q, qd, tau, gravity, wrenches, constraints)));
   Eigen::VectorXd qdd_value(n);
   Eigen::MatrixXd jacobian(n, n);
   for (int i = 0; i < n; ++i) {
@@ -108,9 +108,9 @@ void checkDerivative(const char* policy_name) {
     Eigen::VectorXd qp = p.q, qm = p.q;
     qp[j] += h;
     qm[j] -= h;
-    ASSERT_EQ(plain->compute(qp, p.qd, p.tau, p.gravity, p.wrenches, p.constraints), SolveStatus::Success);
+    ASSERT_TRUE(test::isOk(plain->compute(qp, p.qd, p.tau, p.gravity, p.wrenches, p.constraints)));
     const Eigen::VectorXd plus = plain->jointAccelerations();
-    ASSERT_EQ(plain->compute(qm, p.qd, p.tau, p.gravity, p.wrenches, p.constraints), SolveStatus::Success);
+    ASSERT_TRUE(test::isOk(plain->compute(qm, p.qd, p.tau, p.gravity, p.wrenches, p.constraints)));
     fd.col(j) = (plus - plain->jointAccelerations()) / (2 * h);
   }
   EXPECT_MATRIX_NEAR(jacobian, fd, 1e-6);

@@ -5,10 +5,10 @@
 // frame F_k and an inertia written in the joint frame (after the joint, before F_k). KDL stores that
 // inertia in the tip frame (F_k⁻¹ · I); we give it to link_k (our link frame = KDL's joint frame) and
 // add a massless tip_k on a fixed joint at F_k, so the next joint's origin is KDL's tip and every KDL
-// reference point is one of our links. KDL cannot handle fixed segments (reference/kdl.md §3); ours
+// reference point is one of our links. KDL cannot handle fixed segments in this solver; ours
 // here are exactly what KDL folds into f_tip.
 //
-// Conventions mapped (reference/kdl.md §1): root_acc = −g; alfa in root orientation at the last tip =
+// Conventions mapped (docs/solver.md, "For KDL users"): root_acc = −g; alfa in root orientation at the last tip =
 // our LinkBaseAligned at tip_n, spatial rows; β_KDL = b + alfaᵀ[−g; 0] (KDL constrains the
 // acceleration including −g); f_ext[k] in root orientation at segment k's tip = our LinkBaseAligned at
 // tip_k; x[k + 1] = our linkAcceleration(tip_k, LinkBaseAligned, Spatial) + [−g; 0]; KDL's ν is ours.
@@ -21,7 +21,7 @@
 
 #include <gtest/gtest.h>
 
-#include "solver_test_support.hpp"
+#include "support/solver_test_support.hpp"
 #include "support/matrix_compare.hpp"
 
 #ifdef VERESHCHAGIN_HAVE_KDL
@@ -149,11 +149,11 @@ void compare(test::PolicyKind policy, const std::vector<SegmentSpec>& spec, bool
   p.wrenches.clear();
   for (int k = 0; k < ns; ++k)
     if (!f_ext[k].isZero(0.0))
-      p.wrenches.push_back(LinkWrench<double>{model.linkIndex("tip_" + std::to_string(k + 1)), Frame::LinkBaseAligned,
+      p.wrenches.push_back(LinkWrench<double>{model.linkIndex("tip_" + std::to_string(k + 1)), ReferenceFrame::BaseAligned,
                                               Force<double>::fromVector(f_ext[k])});
   AccelerationConstraint<double> set;
   set.link = model.linkIndex("tip_" + std::to_string(ns));
-  set.frame = Frame::LinkBaseAligned;
+  set.frame = ReferenceFrame::BaseAligned;
   set.kind = AccelerationKind::Spatial;
   set.directions = alfa;
   set.acceleration_energy = b;
@@ -168,7 +168,7 @@ void compare(test::PolicyKind policy, const std::vector<SegmentSpec>& spec, bool
 
   const auto solver_ptr = test::makeSolver(policy, model, static_cast<int>(alfa.cols()));
   test::AnySolver& solver = *solver_ptr;
-  ASSERT_EQ(solver.compute(p), SolveStatus::Success);
+  ASSERT_TRUE(test::isOk(solver.compute(p)));
   EXPECT_MATRIX_NEAR(solver.jointAccelerations(), kdl.qdd, tol);
   EXPECT_MATRIX_NEAR(solver.constraintForces(), kdl.nu, tol);
   const Eigen::VectorXd total = solver.jointArticulatedInertias().cwiseProduct(solver.jointAccelerations());
@@ -177,7 +177,7 @@ void compare(test::PolicyKind policy, const std::vector<SegmentSpec>& spec, bool
   ours.col(0) = minus_g;
   theirs.col(0) = kdl.x[0];
   for (int k = 1; k <= ns; ++k) {
-    ours.col(k) = solver.linkAcceleration(model.linkIndex("tip_" + std::to_string(k)), Frame::LinkBaseAligned,
+    ours.col(k) = solver.linkAcceleration(model.linkIndex("tip_" + std::to_string(k)), ReferenceFrame::BaseAligned,
                                           AccelerationKind::Spatial)
                       .toVector() +
                   minus_g;
@@ -193,7 +193,7 @@ void compare(test::PolicyKind policy, const std::vector<SegmentSpec>& spec, bool
 }
 
 TEST_P(KdlCrossCheckTest, VereshchaginTestChainLive) {
-  // kdl.md §5.1–§5.3: KDL's kukaLWR segments, non-physical inertias, rotor inertias d.
+  // orocos_kdl models/kukaLWR_DHnew.cpp and tests/solvertest.cpp: KDL's kukaLWR segments, non-physical inertias, rotor inertias d.
   const double h = 1.5707963;
   const double alpha[7] = {h, -h, -h, h, h, -h, 0.0};
   const double d[7] = {0.0, 0.4, 0.0, 0.39, 0.0, 0.0, 0.0};
@@ -242,7 +242,7 @@ TEST_P(KdlCrossCheckTest, RandomChains) {
       test::Problem p = test::randomState(model, rng, 0);
       const int nc = 1 + static_cast<int>(rng.uniform(0.0, 6.0)) % 6;
       const AccelerationConstraint<double> set = test::randomConstraintSet(
-          rng, model.linkIndex("tip_" + std::to_string(n)), nc, Frame::LinkBaseAligned, AccelerationKind::Spatial,
+          rng, model.linkIndex("tip_" + std::to_string(n)), nc, ReferenceFrame::BaseAligned, AccelerationKind::Spatial,
           true);
       std::vector<Vector6<double>> f_ext(static_cast<std::size_t>(n), Vector6<double>::Zero());
       for (auto& f : f_ext)

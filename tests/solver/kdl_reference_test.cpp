@@ -1,5 +1,5 @@
 // KDL's own solver tests reproduced with the numbers they publish (orocos_kdl 1.5.1
-// tests/solvertest.cpp; reference/kdl.md §5.2–§5.4), every policy:
+// tests/solvertest.cpp), every policy:
 //  - VereshchaginTest: the 7-segment kukaLWR chain (no 0.31 m base segment) with KDL's exact,
 //    non-physical inertias and the rotor inertias d; alfa = e_vx, e_vy, e_vz, e_wz (KDL's two zero
 //    columns dropped, which KDL's result does not notice), root orientation at the tip = our
@@ -19,7 +19,7 @@
 
 #include <gtest/gtest.h>
 
-#include "solver_test_support.hpp"
+#include "support/solver_test_support.hpp"
 #include "support/matrix_compare.hpp"
 
 namespace vereshchagin {
@@ -57,16 +57,16 @@ Eigen::VectorXd vec(std::initializer_list<double> values) {
 
 TEST_P(KdlReferenceTest, VereshchaginTest) {
   const Model<double> model = test::kukaLwr(/*kdl_inertias=*/true, /*rotor=*/true);
-  const int tip = model.linkIndex("link_7");
+  const LinkIndex tip = model.linkIndex("link_7");
   const Eigen::VectorXd q = vec({1.6, 0.0, -1.6, -1.57, 0.0, 1.57, -0.8});
   const Eigen::VectorXd qd = vec({1.0, -2.0, 3.0, -4.0, 5.0, -6.0, 7.0});
   const Eigen::VectorXd tau = vec({5.0, 0.0, 0.0, 0.0, 0.0, -6.0, 0.0});
   const Eigen::Vector3d gravity(0.0, 0.0, -9.81);  // KDL: root_acc = −g = (0, 0, 9.81)
   const LinkWrenches<double> wrenches = {
-      {tip, Frame::LinkBaseAligned, Force<double>(Eigen::Vector3d(10, 15, 0), Eigen::Vector3d(0, 0, 5))}};
+      {tip, ReferenceFrame::BaseAligned, Force<double>(Eigen::Vector3d(10, 15, 0), Eigen::Vector3d(0, 0, 5))}};
   AccelerationConstraint<double> set;
   set.link = tip;
-  set.frame = Frame::LinkBaseAligned;
+  set.frame = ReferenceFrame::BaseAligned;
   set.kind = AccelerationKind::Spatial;
   set.directions = Matrix6X<double>::Zero(6, 4);
   set.directions(0, 0) = set.directions(1, 1) = set.directions(2, 2) = set.directions(5, 3) = 1.0;
@@ -78,7 +78,7 @@ TEST_P(KdlReferenceTest, VereshchaginTest) {
 
   const auto solver_ptr = test::makeSolver(GetParam(), model, 4);
   test::AnySolver& solver = *solver_ptr;
-  ASSERT_EQ(solver.compute(q, qd, tau, gravity, wrenches, constraints), SolveStatus::Success);
+  ASSERT_TRUE(test::isOk(solver.compute(q, qd, tau, gravity, wrenches, constraints)));
   EXPECT_EQ(solver.rank(), 4);
   const std::string policy = test::policyName(GetParam());
 
@@ -105,7 +105,7 @@ TEST_P(KdlReferenceTest, VereshchaginTest) {
   // (−0.5, −0.5, −8.8e-12, −1456.5827, −68.933861, 0.2).
   EXPECT_MATRIX_NEAR(solver.unmet(), Eigen::VectorXd::Zero(4), 1e-8);
   const Vector6<double> x7 =
-      solver.linkAcceleration(tip, Frame::LinkBaseAligned, AccelerationKind::Spatial).toVector() + minus_g;
+      solver.linkAcceleration(tip, ReferenceFrame::BaseAligned, AccelerationKind::Spatial).toVector() + minus_g;
   expectMatchesPrinted(x7.segment(3, 2), vec({-1456.5827, -68.933861}), 8, "x[7] angular x, y");
   EXPECT_NEAR(x7[0], -0.5, 1e-8);
   EXPECT_NEAR(x7[1], -0.5, 1e-8);
@@ -122,7 +122,7 @@ TEST_P(KdlReferenceTest, VereshchaginTest) {
   six.acceleration_energy = vec({-0.5, -0.5, -9.81, 0.0, 0.0, 0.2});
   const auto solver6_ptr = test::makeSolver(GetParam(), model, 6);
   test::AnySolver& solver6 = *solver6_ptr;
-  ASSERT_EQ(solver6.compute(q, qd, tau, gravity, wrenches, {six}), SolveStatus::Success);
+  ASSERT_TRUE(test::isOk(solver6.compute(q, qd, tau, gravity, wrenches, {six})));
   EXPECT_EQ(solver6.rank(), 4);
   // The unit-scaled L of this task has condition ≈ 3e7: agreement to ~1e-8 relative.
   EXPECT_MATRIX_NEAR(solver6.jointAccelerations(), solver.jointAccelerations(), 1e-8);
@@ -134,22 +134,22 @@ TEST_P(KdlReferenceTest, VereshchaginTest) {
 
 TEST_P(KdlReferenceTest, FdAndVereshchaginSolversConsistencyTest) {
   const Model<double> model = test::kukaLwr(/*kdl_inertias=*/true, /*rotor=*/true);
-  const int tip = model.linkIndex("link_7");
+  const LinkIndex tip = model.linkIndex("link_7");
   const Eigen::VectorXd q = vec({1.0, 0.0, 0.0, -1.57, 0.0, 1.57, -0.8});
   const Eigen::VectorXd qd = vec({1.0, -2.0, 3.0, -4.0, 5.0, -6.0, 7.0});
   const Eigen::VectorXd tau = vec({50.0, -20.0, 10.0, 40.0, -60.0, 15.0, -10.0});
   const Eigen::Vector3d gravity(0.0, 0.0, -9.81);
   // The tool wrench in tip-local coordinates (KDL gives RNE the local one and Vereshchagin pose.M * f).
   const LinkWrenches<double> wrenches = {
-      {tip, Frame::Link, Force<double>(Eigen::Vector3d(10, -20, 30), Eigen::Vector3d(3, -4, 5))}};
+      {tip, ReferenceFrame::Link, Force<double>(Eigen::Vector3d(10, -20, 30), Eigen::Vector3d(3, -4, 5))}};
   AccelerationConstraint<double> set;
   set.link = tip;
-  set.frame = Frame::LinkBaseAligned;
+  set.frame = ReferenceFrame::BaseAligned;
   set.directions = Matrix6X<double>::Zero(6, 6);
   set.acceleration_energy = VectorX<double>::Zero(6);
   const auto solver_ptr = test::makeSolver(GetParam(), model, 6);
   test::AnySolver& solver = *solver_ptr;
-  ASSERT_EQ(solver.compute(q, qd, tau, gravity, wrenches, {set}), SolveStatus::Success);
+  ASSERT_TRUE(test::isOk(solver.compute(q, qd, tau, gravity, wrenches, {set})));
   EXPECT_EQ(solver.rank(), 0);
   EXPECT_EQ(solver.status(), CouplingStatus::Singular);
   const Eigen::VectorXd expected = vec({14.864510402, 3.87253897434, 3.83188726842, 5.55398174077, -76.3080064073,
@@ -161,7 +161,7 @@ TEST_P(KdlReferenceTest, FdAndVereshchaginSolversConsistencyTest) {
   // And it is ABA.
   Workspace<double> ws(model);
   Eigen::VectorXd qdd(7);
-  aba(model, ws, q, qd, tau, gravity, wrenches, qdd);
+  EXPECT_TRUE(test::isOk(aba(model, ws, q, qd, tau, gravity, wrenches, qdd)));
   EXPECT_MATRIX_NEAR(solver.jointAccelerations(), qdd, 1e-12);
 }
 

@@ -1,7 +1,7 @@
 // compute() is real-time safe, for every policy: after one warm-up call it allocates nothing (no
-// operator new, counted; no Eigen heap allocation, which EIGEN_RUNTIME_NO_MALLOC turns into an abort
-// inside the guard) for m = 0, for feasible tasks on chains and trees, and for exactly singular tasks
-// (the projected solve); it is noexcept, and bad input returns InvalidInput without allocating.
+// operator new and no malloc — Eigen's heap — both counted by support/no_allocation.cpp) for m = 0, for feasible tasks on chains and trees, and for exactly singular tasks
+// (the projected solve); it is noexcept, and bad input is rejected without allocating, with a Status
+// that names the input (and the constraint set and row).
 
 #include <cmath>
 #include <limits>
@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include "solver_test_support.hpp"
+#include "support/solver_test_support.hpp"
 #include "support/no_allocation.hpp"
 
 namespace vereshchagin {
@@ -19,18 +19,16 @@ namespace {
 using test::PolicyKind;
 using test::Problem;
 
-static_assert(test::kChecksEigenAllocations, "solver_tests must be compiled with EIGEN_RUNTIME_NO_MALLOC");
 
 class NoAllocationTest : public ::testing::TestWithParam<PolicyKind> {
  protected:
   /// Warm-up, then compute() under the guard: returns the number of operator-new calls.
-  static std::size_t allocationsOfCompute(test::AnySolver& solver, const Problem& p, SolveStatus expected) {
-    EXPECT_EQ(solver.compute(p.q, p.qd, p.tau, p.gravity, p.wrenches, p.constraints), expected);
-    SolveStatus status = SolveStatus::Success;
+  static std::size_t allocationsOfCompute(test::AnySolver& solver, const Problem& p) {
+    EXPECT_TRUE(test::isOk(solver.compute(p.q, p.qd, p.tau, p.gravity, p.wrenches, p.constraints)));
     test::NoAllocationGuard guard;
-    status = solver.compute(p.q, p.qd, p.tau, p.gravity, p.wrenches, p.constraints);
+    const Status status = solver.compute(p.q, p.qd, p.tau, p.gravity, p.wrenches, p.constraints);
     const std::size_t allocations = guard.stop();
-    EXPECT_EQ(status, expected);
+    EXPECT_TRUE(test::isOk(status));
     return allocations;
   }
 };
@@ -49,8 +47,7 @@ TEST_P(NoAllocationTest, ComputeIsNoexcept) {
   const LinkWrenches<double> wrenches;
   const AccelerationConstraints<double> constraints;
   static_assert(noexcept(solver->compute(ref, ref, ref, gravity, wrenches, constraints)), "compute must be noexcept");
-  EXPECT_EQ(solver->compute(ref, ref, ref, gravity, wrenches, constraints),
-            SolveStatus::Success);
+  EXPECT_TRUE(test::isOk(solver->compute(ref, ref, ref, gravity, wrenches, constraints)));
 }
 
 TEST_P(NoAllocationTest, NoConstraints) {
@@ -60,7 +57,7 @@ TEST_P(NoAllocationTest, NoConstraints) {
   const Problem p = test::randomState(model, rng, 6);
   const auto solver_ptr = test::makeSolver(GetParam(), model, 0);
   test::AnySolver& solver = *solver_ptr;
-  EXPECT_EQ(allocationsOfCompute(solver, p, SolveStatus::Success), 0u);
+  EXPECT_EQ(allocationsOfCompute(solver, p), 0u);
 }
 
 TEST_P(NoAllocationTest, FeasibleTasksOnChainsAndTrees) {
@@ -75,17 +72,16 @@ TEST_P(NoAllocationTest, FeasibleTasksOnChainsAndTrees) {
       ASSERT_TRUE(test::randomFeasibleTask(model, rng, scenario, 0, p, o));
       const auto solver_ptr = test::makeSolver(GetParam(), model, constraintRowCount(p.constraints));
       test::AnySolver& solver = *solver_ptr;
-      EXPECT_EQ(allocationsOfCompute(solver, p, SolveStatus::Success), 0u);
+      EXPECT_EQ(allocationsOfCompute(solver, p), 0u);
       EXPECT_EQ(solver.rank(), constraintRowCount(p.constraints));
       // A second task of the same size reuses everything.
       Problem other = p;
       other.q.array() += 0.1;
       for (auto& set : other.constraints) set.acceleration_energy.array() += 1.0;
       test::NoAllocationGuard guard;
-      const SolveStatus status =
-          solver.compute(other.q, other.qd, other.tau, other.gravity, other.wrenches, other.constraints);
+      const Status status = solver.compute(other.q, other.qd, other.tau, other.gravity, other.wrenches, other.constraints);
       EXPECT_EQ(guard.stop(), 0u);
-      EXPECT_EQ(status, SolveStatus::Success);
+      EXPECT_TRUE(test::isOk(status));
     }
   }
 }
@@ -98,18 +94,18 @@ TEST_P(NoAllocationTest, ExactlySingularTasksUseTheProjectedSolve) {
   p.tau = Eigen::VectorXd::LinSpaced(7, 2.0, -1.0);
   AccelerationConstraint<double> set;
   set.link = model.linkIndex("link_7");
-  set.frame = Frame::LinkBaseAligned;
+  set.frame = ReferenceFrame::BaseAligned;
   set.directions = Matrix6X<double>::Identity(6, 6);
   set.acceleration_energy = VectorX<double>::Zero(6);
   AccelerationConstraint<double> on_root = set;  // rows on a link fixed to the root: always lost
   on_root.link = model.rootLink();
-  on_root.frame = Frame::Base;
+  on_root.frame = ReferenceFrame::Base;
   on_root.directions = Matrix6X<double>::Identity(6, 2);
   on_root.acceleration_energy = VectorX<double>::Ones(2);
   p.constraints = {set, on_root};
   const auto solver_ptr = test::makeSolver(GetParam(), model, 8);
   test::AnySolver& solver = *solver_ptr;
-  EXPECT_EQ(allocationsOfCompute(solver, p, SolveStatus::Success), 0u);
+  EXPECT_EQ(allocationsOfCompute(solver, p), 0u);
   EXPECT_EQ(solver.rank(), 3);
   EXPECT_EQ(solver.status(), CouplingStatus::Singular);
   EXPECT_TRUE(solver.jointAccelerations().allFinite());
@@ -119,12 +115,12 @@ TEST_P(NoAllocationTest, ExactlySingularTasksUseTheProjectedSolve) {
   test::Random rng(3);
   Problem d = test::randomState(chain, rng, 3);
   AccelerationConstraint<double> dup =
-      test::randomConstraintSet(rng, chain.linkIndex("tool_1"), 3, Frame::Link, AccelerationKind::Classical, true);
+      test::randomConstraintSet(rng, chain.linkIndex("tool_1"), 3, ReferenceFrame::Link, AccelerationKind::Classical, true);
   dup.directions.col(2) = dup.directions.col(0);
   d.constraints = {dup};
   const auto chain_solver_ptr = test::makeSolver(GetParam(), chain, 3);
   test::AnySolver& chain_solver = *chain_solver_ptr;
-  EXPECT_EQ(allocationsOfCompute(chain_solver, d, SolveStatus::Success), 0u);
+  EXPECT_EQ(allocationsOfCompute(chain_solver, d), 0u);
   EXPECT_EQ(chain_solver.rank(), 2);
   EXPECT_EQ(chain_solver.status(), CouplingStatus::Singular);
 }
@@ -142,14 +138,14 @@ TEST_P(NoAllocationTest, DampedSolveAllocatesNothing) {
     p.tau = Eigen::VectorXd::LinSpaced(7, 2.0, -1.0);
     AccelerationConstraint<double> set;
     set.link = model.linkIndex("link_7");
-    set.frame = Frame::LinkBaseAligned;
+    set.frame = ReferenceFrame::BaseAligned;
     set.directions = Matrix6X<double>::Identity(6, 6);
     set.acceleration_energy = VectorX<double>::Zero(6);
     p.constraints = {set};
     const auto solver_ptr = test::makeSolver(GetParam(), model, 6);
     test::AnySolver& solver = *solver_ptr;
     solver.setThresholds(damped);
-    EXPECT_EQ(allocationsOfCompute(solver, p, SolveStatus::Success), 0u);
+    EXPECT_EQ(allocationsOfCompute(solver, p), 0u);
     EXPECT_EQ(solver.rank(), singular ? 3 : 6);
     EXPECT_TRUE(solver.constraintForces().allFinite());
   }
@@ -161,59 +157,63 @@ TEST_P(NoAllocationTest, BadInputIsRejectedWithoutAllocating) {
   const int n = model.dof();
   test::Random rng(4);
   Problem good = test::randomState(model, rng, 2);
-  good.constraints = {test::randomConstraintSet(rng, model.linkIndex("tool_1"), 2, Frame::Base,
+  good.constraints = {test::randomConstraintSet(rng, model.linkIndex("tool_1"), 2, ReferenceFrame::Base,
                                                 AccelerationKind::Spatial, true)};
   const auto solver_ptr = test::makeSolver(GetParam(), model, 2);
   test::AnySolver& solver = *solver_ptr;
-  ASSERT_EQ(solver.compute(good.q, good.qd, good.tau, good.gravity, good.wrenches, good.constraints),
-            SolveStatus::Success);
+  ASSERT_TRUE(test::isOk(solver.compute(good.q, good.qd, good.tau, good.gravity, good.wrenches, good.constraints)));
   const Eigen::VectorXd qdd_before = solver.jointAccelerations();
   const double nan = std::numeric_limits<double>::quiet_NaN();
 
-  // Every bad variant is built before the guard.
-  std::vector<Problem> bad;
-  auto variant = [&](auto&& edit) {
+  // Every bad variant is built before the guard, with the error it must be reported as (item = the
+  // wrench or set, row = the entry; −2: not checked).
+  struct Bad {
+    Problem problem;
+    InputError error;
+    int item, row;
+  };
+  std::vector<Bad> bad;
+  auto variant = [&](InputError error, int item, int row, auto&& edit) {
     Problem p = good;
     edit(p);
-    bad.push_back(p);
+    bad.push_back({p, error, item, row});
   };
-  variant([&](Problem& p) { p.q = Eigen::VectorXd::Zero(n - 1); });
-  variant([&](Problem& p) { p.qd = Eigen::VectorXd::Zero(n + 1); });
-  variant([&](Problem& p) { p.tau = Eigen::VectorXd(); });
-  variant([&](Problem& p) { p.q[0] = nan; });
-  variant([&](Problem& p) { p.qd[n - 1] = std::numeric_limits<double>::infinity(); });
-  variant([&](Problem& p) { p.tau[1] = nan; });
-  variant([&](Problem& p) { p.gravity.z() = nan; });
-  variant([&](Problem& p) { p.wrenches[0].link = model.linkCount(); });
-  variant([&](Problem& p) { p.wrenches[0].wrench.linear().x() = nan; });
-  variant([&](Problem& p) { p.constraints[0].link = model.linkCount(); });
-  variant([&](Problem& p) { p.constraints[0].link = -1; });
-  variant([&](Problem& p) { p.constraints[0].directions(3, 1) = nan; });
-  variant([&](Problem& p) { p.constraints[0].acceleration_energy[0] = nan; });
-  variant([&](Problem& p) { p.constraints[0].acceleration_energy = VectorX<double>::Zero(3); });
-  variant([&](Problem& p) {  // 3 rows for a solver sized for 2
+  variant(InputError::ConfigurationSize, -1, -1, [&](Problem& p) { p.q = Eigen::VectorXd::Zero(n - 1); });
+  variant(InputError::VelocitySize, -1, -1, [&](Problem& p) { p.qd = Eigen::VectorXd::Zero(n + 1); });
+  variant(InputError::TorqueSize, -1, -1, [&](Problem& p) { p.tau = Eigen::VectorXd(); });
+  variant(InputError::NonFiniteConfiguration, -1, 0, [&](Problem& p) { p.q[0] = nan; });
+  variant(InputError::NonFiniteVelocity, -1, n - 1, [&](Problem& p) { p.qd[n - 1] = std::numeric_limits<double>::infinity(); });
+  variant(InputError::NonFiniteTorque, -1, 1, [&](Problem& p) { p.tau[1] = nan; });
+  variant(InputError::NonFiniteGravity, -1, -1, [&](Problem& p) { p.gravity.z() = nan; });
+  variant(InputError::LinkOutOfRange, 0, -1, [&](Problem& p) { p.wrenches[0].link = LinkIndex(model.linkCount()); });
+  variant(InputError::NonFiniteWrench, 1, -1, [&](Problem& p) { p.wrenches[1].wrench.linear().x() = nan; });
+  variant(InputError::LinkOutOfRange, 0, -1, [&](Problem& p) { p.constraints[0].link = LinkIndex(model.linkCount()); });
+  variant(InputError::LinkOutOfRange, 0, -1, [&](Problem& p) { p.constraints[0].link = LinkIndex(-1); });
+  variant(InputError::NonFiniteConstraint, 0, 1, [&](Problem& p) { p.constraints[0].directions(3, 1) = nan; });
+  variant(InputError::NonFiniteConstraint, 0, 0, [&](Problem& p) { p.constraints[0].acceleration_energy[0] = nan; });
+  variant(InputError::ConstraintShape, 0, -1, [&](Problem& p) { p.constraints[0].acceleration_energy = VectorX<double>::Zero(3); });
+  variant(InputError::ConstraintRowCount, -1, -1, [&](Problem& p) {  // 3 rows for a solver sized for 2
     p.constraints[0].directions = Matrix6X<double>::Identity(6, 3);
     p.constraints[0].acceleration_energy = VectorX<double>::Zero(3);
   });
-  variant([&](Problem& p) { p.constraints.clear(); });  // 0 rows for 2
-  variant([&](Problem& p) {  // an empty set
+  variant(InputError::ConstraintRowCount, -1, -1, [&](Problem& p) { p.constraints.clear(); });  // 0 rows for 2
+  variant(InputError::ConstraintShape, 0, -1, [&](Problem& p) {  // an empty set
     p.constraints[0].directions.resize(6, 0);
     p.constraints[0].acceleration_energy.resize(0);
   });
   for (std::size_t k = 0; k < bad.size(); ++k) {
-    SCOPED_TRACE("bad input " + std::to_string(k));
-    const Problem& p = bad[k];
+    SCOPED_TRACE("bad input " + std::to_string(k) + ": " + inputErrorName(bad[k].error));
+    const Problem& p = bad[k].problem;
     test::NoAllocationGuard guard;
-    const SolveStatus status = solver.compute(p.q, p.qd, p.tau, p.gravity, p.wrenches, p.constraints);
+    const Status status = solver.compute(p.q, p.qd, p.tau, p.gravity, p.wrenches, p.constraints);
     const std::size_t allocations = guard.stop();
-    EXPECT_EQ(status, SolveStatus::InvalidInput);
-    EXPECT_EQ(solver.info(), SolveStatus::InvalidInput);
+    EXPECT_TRUE(test::failedWith(status, bad[k].error, bad[k].item, bad[k].row));
+    EXPECT_TRUE(test::failedWith(solver.info(), bad[k].error, bad[k].item, bad[k].row));
     EXPECT_EQ(allocations, 0u);
   }
   // Nothing was computed: the last good results are untouched, and the solver still works.
   EXPECT_EQ(solver.jointAccelerations(), qdd_before);
-  EXPECT_EQ(solver.compute(good.q, good.qd, good.tau, good.gravity, good.wrenches, good.constraints),
-            SolveStatus::Success);
+  EXPECT_TRUE(test::isOk(solver.compute(good.q, good.qd, good.tau, good.gravity, good.wrenches, good.constraints)));
 }
 
 }  // namespace

@@ -5,7 +5,8 @@
 //    several links at once (trees: on different branches), all three frames, spatial and classical
 //    rows: Aᵀa = b, and q̈, ν, tauConstraint, every link acceleration, L and unmet equal the oracle;
 //  - the coupling matrix is the rank-one stream Σ w wᵀ / D the policy was fed;
-//  - the three policies agree with each other.
+//  - the three policies agree with each other;
+//  - the solver leaves the true body accelerations in its workspace, as forward kinematics of q̈ does.
 //
 // Tolerances: results of a task are compared relative to max(1, |value|) with
 // tol = 1e-10 · max(1, cond(L̃)) (L̃ the unit-scaled L; tasks are drawn with cond(L̃) ≤ 1e8). Worst
@@ -18,7 +19,7 @@
 
 #include <gtest/gtest.h>
 
-#include "solver_test_support.hpp"
+#include "support/solver_test_support.hpp"
 #include "support/matrix_compare.hpp"
 
 namespace vereshchagin {
@@ -45,15 +46,15 @@ TEST_P(OracleTest, NoConstraintsIsAba) {
     Eigen::VectorXd qdd(model.dof());
     for (int trial = 0; trial < 5; ++trial) {
       const Problem p = test::randomState(model, rng, 5);
-      ASSERT_EQ(solver.compute(p.q, p.qd, p.tau, p.gravity, p.wrenches, {}), SolveStatus::Success);
-      aba(model, ws, p.q, p.qd, p.tau, p.gravity, p.wrenches, qdd);
+      ASSERT_TRUE(test::isOk(solver.compute(p.q, p.qd, p.tau, p.gravity, p.wrenches, {})));
+      EXPECT_TRUE(test::isOk(aba(model, ws, p.q, p.qd, p.tau, p.gravity, p.wrenches, qdd)));
       EXPECT_MATRIX_NEAR(solver.jointAccelerations(), qdd, 1e-12);
       worst_qdd = std::max(worst_qdd, test::relativeError(solver.jointAccelerations(), qdd));
-      for (int l = 0; l < model.linkCount(); ++l) {
-        const int b = model.linkBody(l);
+      for (LinkIndex l(0); l < model.linkCount(); ++l) {
+        const BodyIndex b = model.bodyOfLink(l);
         const Motion<double> expected =
             b == kRootBody ? Motion<double>() : Transform<double>(model.linkPlacement(l)).applyInverse(ws.a[b]);
-        const Motion<double> actual = solver.linkAcceleration(l, Frame::Link, AccelerationKind::Spatial);
+        const Motion<double> actual = solver.linkAcceleration(l, ReferenceFrame::Link, AccelerationKind::Spatial);
         EXPECT_MATRIX_NEAR(actual.toVector(), expected.toVector(), 1e-12) << model.linkName(l);
         worst_acc = std::max(worst_acc, test::relativeError(actual.toVector(), expected.toVector()));
       }
@@ -106,6 +107,24 @@ TEST_P(OracleTest, RandomChainsMatchOracle) { runRandomTasks(GetParam(), test::r
 
 TEST_P(OracleTest, RandomTreesMatchOracle) { runRandomTasks(GetParam(), test::randomTrees(), true, "trees", 6); }
 
+// workspace().a holds the true body accelerations of the solve: forward kinematics of (q, q̇, q̈).
+TEST_P(OracleTest, WorkspaceHoldsTheBodyAccelerations) {
+  for (bool tree : {false, true}) {
+    const auto robot = tree ? test::randomTrees()[1] : test::randomChains()[2];
+    const Model<double> model = randomModel<double>(robot.options, robot.seed);
+    test::Random rng(robot.seed + 2500);
+    Problem p;
+    Oracle o;
+    ASSERT_TRUE(test::randomFeasibleTask(model, rng, test::constraintScenarios(model, tree)[1], 0, p, o));
+    const auto solver = test::makeSolver(GetParam(), model, constraintRowCount(p.constraints));
+    ASSERT_TRUE(test::isOk(solver->compute(p)));
+    Workspace<double> ws(model);
+    ASSERT_TRUE(test::isOk(forwardKinematics(model, ws, p.q, p.qd, solver->jointAccelerations())));
+    for (BodyIndex b(0); b < model.dof(); ++b)
+      EXPECT_MATRIX_NEAR(solver->workspace().a[b].toVector(), ws.a[b].toVector(), 1e-11) << "body " << b;
+  }
+}
+
 // couplingMatrix() (the policy's reconstruct, user order) is the stream Σ_i w_i w_iᵀ / D_i it was fed
 // (internal order), and equals AᵀJ M⁻¹ JᵀA with J in each set's frame.
 TEST_P(OracleTest, CouplingMatrixIsTheRankOneStream) {
@@ -118,7 +137,7 @@ TEST_P(OracleTest, CouplingMatrixIsTheRankOneStream) {
   ASSERT_TRUE(test::randomFeasibleTask(model, rng, scenarios[1], 0, p, o));
   const int m = constraintRowCount(p.constraints);
   const auto solver = test::makeSolver(GetParam(), model, m);
-  ASSERT_EQ(solver->compute(p), SolveStatus::Success);
+  ASSERT_TRUE(test::isOk(solver->compute(p)));
   const Eigen::MatrixXd& w = solver->couplingTerms();
   const Eigen::VectorXd& d = solver->jointArticulatedInertias();
   const Eigen::MatrixXd internal = w * d.cwiseInverse().asDiagonal() * w.transpose();
@@ -131,7 +150,7 @@ TEST_P(OracleTest, CouplingMatrixIsTheRankOneStream) {
   // joint i, which ABA also computes.
   Workspace<double> ws(model);
   Eigen::VectorXd qdd(model.dof());
-  aba(model, ws, p.q, p.qd, p.tau, p.gravity, p.wrenches, qdd);
+  EXPECT_TRUE(test::isOk(aba(model, ws, p.q, p.qd, p.tau, p.gravity, p.wrenches, qdd)));
   EXPECT_MATRIX_NEAR(d, ws.d, 1e-12);
 }
 

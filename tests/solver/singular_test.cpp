@@ -12,7 +12,7 @@
 
 #include <gtest/gtest.h>
 
-#include "solver_test_support.hpp"
+#include "support/solver_test_support.hpp"
 #include "support/matrix_compare.hpp"
 
 namespace vereshchagin {
@@ -46,7 +46,7 @@ class SingularTest : public ::testing::TestWithParam<PolicyKind> {
 };
 INSTANTIATE_TEST_SUITE_P(Policies, SingularTest, ::testing::ValuesIn(test::allPolicies()), test::PolicyParamName());
 
-AccelerationConstraint<double> identityConstraints(int link, Frame frame, AccelerationKind kind) {
+AccelerationConstraint<double> identityConstraints(LinkIndex link, ReferenceFrame frame, AccelerationKind kind) {
   AccelerationConstraint<double> set;
   set.link = link;
   set.frame = frame;
@@ -59,12 +59,12 @@ AccelerationConstraint<double> identityConstraints(int link, Frame frame, Accele
 TEST_P(SingularTest, KukaStretchedWithSixIdentityConstraintsHasRankThree) {
   const Model<double> model = test::kukaLwrFromUrdfOrBuilt();
   ASSERT_EQ(model.dof(), 7);
-  const int tip = model.linkIndex("link_7");
+  const LinkIndex tip = model.linkIndex("link_7");
   test::Random rng(5);
-  for (Frame frame : {Frame::LinkBaseAligned, Frame::Link}) {
+  for (ReferenceFrame frame : {ReferenceFrame::BaseAligned, ReferenceFrame::Link}) {
     for (AccelerationKind kind : {AccelerationKind::Spatial, AccelerationKind::Classical}) {
       for (bool moving : {false, true}) {
-        SCOPED_TRACE(std::string(frameName(frame)) + (kind == AccelerationKind::Spatial ? " spatial" : " classical") +
+        SCOPED_TRACE(std::string(referenceFrameName(frame)) + (kind == AccelerationKind::Spatial ? " spatial" : " classical") +
                      (moving ? " q̇, τ ≠ 0 (infeasible)" : " at rest"));
         Problem p;
         p.q = Eigen::VectorXd::Zero(7);
@@ -85,8 +85,8 @@ TEST_P(SingularTest, KukaStretchedWithSixIdentityConstraintsHasRankThree) {
         }
         // The lost combinations are e_vy, e_vz, e_wx (root axes = link_7 axes at q = 0).
         const auto solver = test::makeSolver(GetParam(), model, 6);
-        ASSERT_EQ(solver->compute(p), SolveStatus::Success);
-        const Eigen::MatrixXd lost = solver->lostDirections();
+        ASSERT_TRUE(test::isOk(solver->compute(p)));
+        const Eigen::MatrixXd lost = solver->lostCombinations();
         ASSERT_EQ(lost.cols(), 3);
         Eigen::MatrixXd expected = Eigen::MatrixXd::Zero(6, 3);
         expected(1, 0) = expected(2, 1) = expected(3, 2) = 1.0;
@@ -100,7 +100,7 @@ TEST_P(SingularTest, KukaStretchedWithSixIdentityConstraintsHasRankThree) {
 TEST_P(SingularTest, DuplicatedDirections) {
   const auto robot = test::randomChains()[1];  // chain8
   const Model<double> model = randomModel<double>(robot.options, robot.seed);
-  const int tip = model.linkIndex("tool_1");
+  const LinkIndex tip = model.linkIndex("tool_1");
   test::Random rng(31);
   for (int trial = 0; trial < 4; ++trial) {
     SCOPED_TRACE("trial " + std::to_string(trial));
@@ -133,12 +133,12 @@ TEST_P(SingularTest, DuplicatedDirections) {
   // angular rows), on different sets.
   Problem p = test::randomState(model, rng, 3);
   Workspace<double> ws(model);
-  forwardKinematics(model, ws, p.q);
+  EXPECT_TRUE(test::isOk(forwardKinematics(model, ws, p.q)));
   const Eigen::Matrix3d r_base_link = linkPose(model, ws, tip).rotation();
-  AccelerationConstraint<double> in_link = test::randomConstraintSet(rng, tip, 2, Frame::Link,
+  AccelerationConstraint<double> in_link = test::randomConstraintSet(rng, tip, 2, ReferenceFrame::Link,
                                                                      AccelerationKind::Spatial, true);
   in_link.directions.col(0) << 0, 0, 0, Eigen::Vector3d(0.3, -0.5, 0.8).normalized();
-  AccelerationConstraint<double> in_base = test::randomConstraintSet(rng, tip, 1, Frame::Base,
+  AccelerationConstraint<double> in_base = test::randomConstraintSet(rng, tip, 1, ReferenceFrame::Base,
                                                                      AccelerationKind::Classical, false);
   in_base.directions.col(0) << 0, 0, 0, r_base_link * in_link.directions.col(0).tail<3>();
   in_base.acceleration_energy[0] = in_link.acceleration_energy[0];
@@ -185,8 +185,8 @@ TEST_P(SingularTest, ConstraintsOnALinkFixedToTheRootAreLost) {
   const Model<double> model = randomModel<double>(robot.options, robot.seed);
   test::Random rng(51);
   Problem p = test::randomState(model, rng, 3);
-  p.constraints = {test::randomConstraintSet(rng, model.rootLink(), 2, Frame::Link, AccelerationKind::Spatial, false),
-                   test::randomConstraintSet(rng, model.linkIndex("tool_1"), 3, Frame::LinkBaseAligned,
+  p.constraints = {test::randomConstraintSet(rng, model.rootLink(), 2, ReferenceFrame::Link, AccelerationKind::Spatial, false),
+                   test::randomConstraintSet(rng, model.linkIndex("tool_1"), 3, ReferenceFrame::BaseAligned,
                                              AccelerationKind::Classical, true)};
   const test::SolverOutput out = solveAndCheck(model, p, 3, "rows on the root link");
   // The root does not accelerate: those rows miss by −b, and get no force.
@@ -202,7 +202,7 @@ TEST_P(SingularTest, AllZeroColumnsAreLegalButLost) {
   test::Random rng(61);
   Problem p = test::randomState(model, rng, 3);
   AccelerationConstraint<double> set =
-      test::randomConstraintSet(rng, model.linkIndex("tool_1"), 4, Frame::Base, AccelerationKind::Spatial, true);
+      test::randomConstraintSet(rng, model.linkIndex("tool_1"), 4, ReferenceFrame::Base, AccelerationKind::Spatial, true);
   set.directions.col(1).setZero();
   set.acceleration_energy[1] = 0.0;  // a zero row with b = 0 is met trivially
   p.constraints = {set};
@@ -217,7 +217,7 @@ TEST_P(SingularTest, AllZeroColumnsAreLegalButLost) {
   const test::SolverOutput none = solveAndCheck(model, free, 0, "only zero columns");
   Workspace<double> ws(model);
   Eigen::VectorXd qdd(model.dof());
-  aba(model, ws, p.q, p.qd, p.tau, p.gravity, p.wrenches, qdd);
+  EXPECT_TRUE(test::isOk(aba(model, ws, p.q, p.qd, p.tau, p.gravity, p.wrenches, qdd)));
   EXPECT_MATRIX_NEAR(none.qdd, qdd, 1e-12);
   EXPECT_MATRIX_NEAR(none.nu, Eigen::VectorXd::Zero(4), 0.0);
 }

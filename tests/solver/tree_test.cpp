@@ -34,7 +34,7 @@
 
 #include <gtest/gtest.h>
 
-#include "solver_test_support.hpp"
+#include "support/solver_test_support.hpp"
 #include "support/matrix_compare.hpp"
 #include "support/no_allocation.hpp"
 
@@ -67,7 +67,7 @@ void expectIdentical(const test::SolverOutput& actual, const test::SolverOutput&
   EXPECT_EQ(actual.rank, expected.rank);
 }
 
-AccelerationConstraint<double> rows(int link, Frame frame, AccelerationKind kind, const Matrix6X<double>& directions,
+AccelerationConstraint<double> rows(LinkIndex link, ReferenceFrame frame, AccelerationKind kind, const Matrix6X<double>& directions,
                                     const VectorX<double>& b) {
   AccelerationConstraint<double> set;
   set.link = link;
@@ -92,7 +92,7 @@ TEST_P(TreeTest, ChainWithFixedSensorFramesIsTheChain) {
     // A massless sensor frame on every other link, intermediate ones included, and one on a sensor.
     std::vector<std::string> sensors;
     std::vector<Transform<double>> sensor_poses;
-    for (int l = 1; l < chain.linkCount(); l += 2) {
+    for (LinkIndex l(1); l < chain.linkCount(); l = LinkIndex(l + 2)) {
       const std::string name = "sensor_" + std::to_string(l);
       sensor_poses.push_back(randomPose(rng));
       builder.addLink(name);
@@ -106,9 +106,9 @@ TEST_P(TreeTest, ChainWithFixedSensorFramesIsTheChain) {
     ASSERT_EQ(tree.dof(), chain.dof());
     ASSERT_EQ(tree.linkCount(), chain.linkCount() + static_cast<int>(sensors.size()) + 1);
     EXPECT_GT(tree.tipLinks().size(), chain.tipLinks().size());
-    for (int b = 0; b < chain.dof(); ++b) {
+    for (BodyIndex b(0); b < chain.dof(); ++b) {
       EXPECT_EQ(tree.parent(b), chain.parent(b));
-      EXPECT_EQ(tree.jointName(b), chain.jointName(b));
+      EXPECT_EQ(tree.joint(tree.jointOfBody(b)).name, chain.joint(chain.jointOfBody(b)).name);
     }
 
     for (const auto& scenario : test::constraintScenarios(chain, false)) {
@@ -129,10 +129,10 @@ TEST_P(TreeTest, ChainWithFixedSensorFramesIsTheChain) {
       Problem on_parents = on_sensors;
       // The middle sensor and the last one (deepest), as many rows as their depth allows (up to 2).
       for (int k : {static_cast<int>(sensors.size()) / 2, static_cast<int>(sensors.size()) - 1}) {
-        const int link = tree.linkIndex(sensors[k]);
+        const LinkIndex link = tree.linkIndex(sensors[k]);
         const int count = std::min(2, test::linkDepth(tree, link));
         AccelerationConstraint<double> set =
-            test::randomConstraintSet(rng, link, count, Frame::Link, AccelerationKind::Spatial, true);
+            test::randomConstraintSet(rng, link, count, ReferenceFrame::Link, AccelerationKind::Spatial, true);
         on_sensors.constraints.push_back(set);
         for (int j = 0; j < set.directions.cols(); ++j)
           set.directions.col(j) = (sensor_poses[k] * Force<double>::fromVector(set.directions.col(j))).toVector();
@@ -185,13 +185,14 @@ TEST_P(TreeTest, ChainAsABranchOfATreeIsTheChain) {
   const Model<double> tree = chainPlusBranch(chain, other);
   const int n = chain.dof();
   ASSERT_EQ(tree.dof(), n + other.dof());
-  for (int b = 0; b < n; ++b) ASSERT_EQ(tree.jointName(b), chain.jointName(b));  // the chain's joints come first
+  for (BodyIndex b(0); b < n; ++b)  // the chain's joints come first
+    ASSERT_EQ(tree.joint(tree.jointOfBody(b)).name, chain.joint(chain.jointOfBody(b)).name);
 
   // The branch extracted again: the same model.
   const Model<double> extracted = extractChain(tree, tree.rootLinkName(), "tool_1");
   ASSERT_EQ(extracted.dof(), n);
   ASSERT_EQ(extracted.linkCount(), chain.linkCount());
-  for (int l = 0; l < chain.linkCount(); ++l) EXPECT_EQ(extracted.linkName(l), chain.linkName(l));
+  for (LinkIndex l(0); l < chain.linkCount(); ++l) EXPECT_EQ(extracted.linkName(l), chain.linkName(l));
 
   test::Random rng(4100);
   for (const auto& scenario : test::constraintScenarios(chain, false)) {
@@ -209,7 +210,7 @@ TEST_P(TreeTest, ChainAsABranchOfATreeIsTheChain) {
     t.q.tail(other.dof()) = other_state.q.tail(other.dof());
     t.qd.tail(other.dof()) = other_state.qd.tail(other.dof());
     t.tau.tail(other.dof()) = other_state.tau.tail(other.dof());
-    t.wrenches.push_back({tree.linkIndex("other_" + other.linkName(other.linkCount() - 1)), Frame::Base,
+    t.wrenches.push_back({tree.linkIndex("other_" + other.linkName(LinkIndex(other.linkCount() - 1))), ReferenceFrame::Base,
                           Force<double>(Vector3<double>(1, -2, 3), Vector3<double>(0.5, 0, -0.2))});
     const test::SolverOutput on_tree = test::solveWith(GetParam(), tree, t);
     EXPECT_EQ(Eigen::VectorXd(on_tree.qdd.head(n)), on_chain.qdd);
@@ -220,9 +221,9 @@ TEST_P(TreeTest, ChainAsABranchOfATreeIsTheChain) {
 
     // The other branch constrained as well: the chain's part unchanged up to rounding.
     Problem both = t;
-    const int other_tip = tree.linkIndex("other_" + other.linkName(other.linkCount() - 1));
+    const LinkIndex other_tip = tree.linkIndex("other_" + other.linkName(LinkIndex(other.linkCount() - 1)));
     both.constraints.insert(both.constraints.begin(),
-                            test::randomConstraintSet(rng, other_tip, 1, Frame::LinkBaseAligned,
+                            test::randomConstraintSet(rng, other_tip, 1, ReferenceFrame::BaseAligned,
                                                       AccelerationKind::Classical, true));
     const Oracle ob = test::kktOracle(tree, both);
     ASSERT_EQ(ob.rank, constraintRowCount(both.constraints));
@@ -267,14 +268,14 @@ TEST_P(TreeTest, KukaTipAndTipLessFormsAgree) {
 
 TEST_P(TreeTest, IntermediateLinkOfAChainFeasible) {
   const Model<double> model = test::kukaLwrFromUrdfOrBuilt();
-  const int elbow = model.linkIndex("link_4");
+  const LinkIndex elbow = model.linkIndex("link_4");
   ASSERT_EQ(test::linkDepth(model, elbow), 4);
   test::Random rng(4300);
   double worst = 0.0, worst_condition = 1.0;
   for (int combination = 0; combination < 6; ++combination) {
-    const Frame frame = test::frameOf(combination);
+    const ReferenceFrame frame = test::frameOf(combination);
     const AccelerationKind kind = test::kindOf(combination);
-    SCOPED_TRACE(std::string(frameName(frame)) + (kind == AccelerationKind::Spatial ? " spatial" : " classical"));
+    SCOPED_TRACE(std::string(referenceFrameName(frame)) + (kind == AccelerationKind::Spatial ? " spatial" : " classical"));
     Problem p = test::randomState(model, rng, 3);
     // Four random orthonormal rows for the four joints above link_4. (Not three linear rows: link_4's
     // origin lies on joint 3's axis, so only joints 1 and 2 move it.)
@@ -284,7 +285,7 @@ TEST_P(TreeTest, IntermediateLinkOfAChainFeasible) {
     ASSERT_EQ(o.rank, 4);
     const double tol = test::conditionedTolerance(o.condition);
     const auto solver = test::makeSolver(GetParam(), model, 4);
-    ASSERT_EQ(solver->compute(p), SolveStatus::Success);
+    ASSERT_TRUE(test::isOk(solver->compute(p)));
     const test::SolverOutput out = test::outputOf(*solver, 1);
     const test::Errors e = test::checkAgainstOracle(model, p, o, out, tol);
     worst = std::max({worst, e.qdd, e.nu, e.tau_constraint});
@@ -303,7 +304,7 @@ TEST_P(TreeTest, IntermediateLinkOfAChainFeasible) {
 
 TEST_P(TreeTest, IntermediateLinkOfAChainSingular) {
   const Model<double> model = test::kukaLwrFromUrdfOrBuilt();
-  const int elbow = model.linkIndex("link_4");
+  const LinkIndex elbow = model.linkIndex("link_4");
   test::Random rng(4400);
   double worst = 0.0;
   // At q = 0 link_4's origin sits on the axes of joints 1 and 3: joints 1-4 can move it along x and turn
@@ -315,18 +316,18 @@ TEST_P(TreeTest, IntermediateLinkOfAChainSingular) {
     p.qd = moving ? Eigen::VectorXd(rng.matrix(7, 1)) : Eigen::VectorXd::Zero(7);
     p.tau = moving ? Eigen::VectorXd(rng.matrix(7, 1, -5.0, 5.0)) : Eigen::VectorXd::Zero(7);
     const VectorX<double> b = moving ? VectorX<double>(rng.matrix(6, 1)) : VectorX<double>::Zero(6);
-    p.constraints = {rows(elbow, Frame::LinkBaseAligned, AccelerationKind::Classical, Matrix6X<double>::Identity(6, 6), b)};
+    p.constraints = {rows(elbow, ReferenceFrame::BaseAligned, AccelerationKind::Classical, Matrix6X<double>::Identity(6, 6), b)};
     const Oracle o = test::kktOracle(model, p);
     ASSERT_EQ(o.rank, 3);
     const auto solver = test::makeSolver(GetParam(), model, 6);
-    ASSERT_EQ(solver->compute(p), SolveStatus::Success);
+    ASSERT_TRUE(test::isOk(solver->compute(p)));
     EXPECT_EQ(solver->rank(), 3);
     EXPECT_EQ(solver->status(), CouplingStatus::Singular);
     const test::SolverOutput out = test::outputOf(*solver, 1);
     const test::Errors e = test::checkAgainstOracle(model, p, o, out, test::conditionedTolerance(o.condition));
     worst = std::max({worst, e.qdd, e.nu, e.tau_constraint});
     // The lost subspace (user order) is {linear y, linear z, angular x}.
-    const Eigen::MatrixXd lost_internal = solver->lostDirections();
+    const Eigen::MatrixXd lost_internal = solver->lostCombinations();
     ASSERT_EQ(lost_internal.cols(), 3);
     Eigen::MatrixXd lost(6, 3);
     for (int c = 0; c < 6; ++c) lost.row(solver->internalToUserColumn(c)) = lost_internal.row(c);
@@ -351,11 +352,11 @@ TEST_P(TreeTest, SeveralSetsOnOneLinkAndUserOrder) {
   const auto robot = test::randomTrees()[1];  // tree16_rotors
   const Model<double> model = randomModel<double>(robot.options, robot.seed);
   const std::vector<test::Scenario> scenarios = test::constraintScenarios(model, true);
-  const std::vector<int>& tips = scenarios[0].links;  // tips on different branches, deepest first
-  const std::vector<int>& with_middle = scenarios[1].links;
+  const std::vector<LinkIndex>& tips = scenarios[0].links;  // tips on different branches, deepest first
+  const std::vector<LinkIndex>& with_middle = scenarios[1].links;
   ASSERT_GE(tips.size(), 2u);
-  const int tip = tips[0], other_tip = tips[1], middle = with_middle.back();
-  ASSERT_LT(model.linkBody(middle), model.linkBody(tip));
+  const LinkIndex tip = tips[0], other_tip = tips[1], middle = with_middle.back();
+  ASSERT_LT(model.bodyOfLink(middle), model.bodyOfLink(tip));
   test::Random rng(4500);
   double worst = 0.0, worst_condition = 1.0;
   int solved = 0;
@@ -396,7 +397,7 @@ TEST_P(TreeTest, SeveralSetsOnOneLinkAndUserOrder) {
     std::vector<int> order(4);
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-      return model.linkBody(user.constraints[a].link) < model.linkBody(user.constraints[b].link);
+      return model.bodyOfLink(user.constraints[a].link) < model.bodyOfLink(user.constraints[b].link);
     });
     ASSERT_NE(order, std::vector<int>({0, 1, 2, 3}));
     Problem sorted = user;
@@ -451,15 +452,15 @@ TEST_P(TreeTest, SingularTasksOnATreeAllocateNothing) {
     p.constraints.push_back(again);
     const int m = constraintRowCount(p.constraints);
     const auto solver = test::makeSolver(GetParam(), model, m);
-    ASSERT_EQ(solver->compute(p), SolveStatus::Success);  // warm-up
+    ASSERT_TRUE(test::isOk(solver->compute(p)));  // warm-up
     std::size_t allocations = 0;
-    SolveStatus status = SolveStatus::InvalidInput;
+    Status status = Status::failure(InputError::ConstraintRowCount);
     {
       test::NoAllocationGuard guard;
       status = solver->compute(p);
       allocations = guard.stop();
     }
-    EXPECT_EQ(status, SolveStatus::Success);
+    EXPECT_TRUE(test::isOk(status));
     EXPECT_EQ(allocations, 0u);
     EXPECT_EQ(solver->rank(), m - 1);
     EXPECT_EQ(solver->status(), CouplingStatus::Singular);

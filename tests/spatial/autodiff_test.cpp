@@ -20,7 +20,6 @@ using test::Random;
 using AD1 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 1, 1>>;  // one derivative, no heap
 using ADX = Eigen::AutoDiffScalar<Eigen::VectorXd>;              // any number of derivatives
 
-constexpr double kPi = 3.141592653589793238462643383279502884;
 constexpr double kStep = 1e-6;            // central difference: truncation ~1e-12, rounding ~1e-10
 constexpr double kDerivativeTol = 1e-7;   // relative (see support/matrix_compare.hpp)
 

@@ -1,7 +1,6 @@
-// Every spatial operation (double) runs without touching the heap: neither through Eigen
-// (EIGEN_RUNTIME_NO_MALLOC, defined for this whole executable in CMakeLists.txt) nor through
-// operator new (counted by tests/support/no_allocation.cpp). Positive controls prove that both
-// mechanisms do catch an allocation.
+// Every spatial operation (double) runs without touching the heap: neither through Eigen (malloc)
+// nor through operator new, both counted by tests/support/no_allocation.cpp in every build type.
+// Positive controls prove that both are caught.
 
 #include <cmath>
 #include <vector>
@@ -17,8 +16,6 @@ namespace {
 
 using test::NoAllocationGuard;
 
-static_assert(test::kChecksEigenAllocations,
-              "spatial_tests must be compiled with EIGEN_RUNTIME_NO_MALLOC (see tests/spatial/CMakeLists.txt)");
 
 void* volatile g_sink = nullptr;  // keeps the positive control's allocation observable
 
@@ -163,19 +160,22 @@ TEST(NoAllocation, OperatorNewIsCounted) {
   EXPECT_EQ(outer.allocations(), 1u);  // frozen after stop()
 }
 
-TEST(NoAllocationDeathTest, EigenHeapAllocationIsCaught) {
-  // Positive control for the Eigen hook: a dynamic-size matrix inside the guard aborts.
-  GTEST_FLAG_SET(death_test_style, "threadsafe");
-  EXPECT_DEATH(
-      {
-        NoAllocationGuard guard;
-        Eigen::MatrixXd dynamic(8, 8);
-        g_sink = dynamic.data();
-      },
-      "heap allocation is forbidden");
-  // Outside a guard, Eigen may allocate as usual.
-  Eigen::MatrixXd allowed = Eigen::MatrixXd::Identity(8, 8);
-  EXPECT_EQ(allowed.trace(), 8.0);
+TEST(NoAllocation, EigenHeapAllocationIsCounted) {
+  // Positive control for Eigen, which allocates with malloc: a dynamic-size matrix inside the guard
+  // is counted, in every build type (no assertion is involved).
+  if (!test::countsMalloc()) GTEST_SKIP() << "this platform's malloc cannot be counted (not glibc, no sanitizer)";
+  NoAllocationGuard guard;
+  {
+    Eigen::MatrixXd dynamic(8, 8);
+    g_sink = dynamic.data();
+  }
+  EXPECT_GE(guard.stop(), 1u);
+  // A fixed-size one is not an allocation.
+  EXPECT_EQ(test::countAllocations([] {
+              Eigen::Matrix<double, 6, 6> fixed = Eigen::Matrix<double, 6, 6>::Identity();
+              g_sink = fixed.data();
+            }),
+            0u);
 }
 
 }  // namespace

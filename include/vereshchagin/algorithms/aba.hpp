@@ -1,8 +1,10 @@
 #pragma once
 // Articulated-body algorithm (Featherstone, RBDA §7.3): forward dynamics in O(n), with rotor inertia.
-// The hybrid-dynamics solver with no constraints reduces to exactly these sweeps.
+// The hybrid-dynamics solver runs the same three steps (detail::initArticulatedBody,
+// articulatedInwardStep, articulatedOutwardStep) with its constraint terms added; with no constraints
+// it is exactly these sweeps.
 
-#include "vereshchagin/algorithms/external_wrench.hpp"
+#include "vereshchagin/algorithms/rnea.hpp"
 
 namespace vereshchagin {
 
@@ -10,7 +12,7 @@ namespace detail {
 
 /// ABA's first outward step for body i (needs the velocities): I^A_i = I_i, p^A_i = v_i ×* I_i v_i − f_ext_i.
 template <typename Scalar>
-void initArticulatedBody(const Model<Scalar>& model, Workspace<Scalar>& ws, int i) {
+void initArticulatedBody(const Model<Scalar>& model, Workspace<Scalar>& ws, BodyIndex i) {
   ws.inertia_articulated[i].matrix() = model.bodyInertiaMatrix(i);
   ws.bias_articulated[i] = crossDual(ws.v[i], model.bodyInertia(i) * ws.v[i]) - ws.f_ext[i];
 }
@@ -19,10 +21,10 @@ void initArticulatedBody(const Model<Scalar>& model, Workspace<Scalar>& ws, int 
 /// then the parent receives X*(I^A_i − U Uᵀ/D) X⁻¹ and X*(p^A_i + I^a c_i + U u_i/D).
 /// S is one axis in the linear or the angular half, so U is three columns of I^A times the axis.
 template <typename Scalar>
-void articulatedInwardStep(const Model<Scalar>& model, Workspace<Scalar>& ws, int i, const Scalar& tau_i) {
+void articulatedInwardStep(const Model<Scalar>& model, Workspace<Scalar>& ws, BodyIndex i, const Scalar& tau_i) {
   const Matrix6<Scalar>& inertia = ws.inertia_articulated[i].matrix();
-  const Vector3<Scalar>& axis = model.jointAxis(i);
-  const bool prismatic = model.jointType(i) == JointType::Prismatic;
+  const Vector3<Scalar>& axis = model.bodyJointAxis(i);
+  const bool prismatic = model.bodyJointType(i) == JointType::Prismatic;
   Vector6<Scalar> u_vec;
   if (prismatic)
     u_vec.noalias() = inertia.template leftCols<3>() * axis;
@@ -32,7 +34,7 @@ void articulatedInwardStep(const Model<Scalar>& model, Workspace<Scalar>& ws, in
   ws.u_force[i] = Force<Scalar>::fromVector(u_vec);
   ws.d[i] = axis.dot(prismatic ? u_vec.template head<3>() : u_vec.template tail<3>()) + model.rotorInertia(i);
   ws.u[i] = tau_i - axis.dot(prismatic ? bias.linear() : bias.angular());
-  const int p = model.parent(i);
+  const BodyIndex p = model.parent(i);
   if (p == kRootBody) return;
   const Vector6<Scalar> u_over_d = u_vec * (Scalar(1) / ws.d[i]);  // one division, not six
   const ArticulatedBodyInertia<Scalar> ia(Matrix6<Scalar>(inertia - u_over_d * u_vec.transpose()));
@@ -41,43 +43,60 @@ void articulatedInwardStep(const Model<Scalar>& model, Workspace<Scalar>& ws, in
   ws.bias_articulated[p] += ws.x_parent[i] * pa;
 }
 
+/// ABA's last outward step at joint i, with `a_base` = −g the fictitious base acceleration:
+/// a'_i = X a_λ + c_i, q̈_i = (u_i − U_iᵀ a'_i − extra) / D_i, ws.a[i] = a'_i + S_i q̈_i (gravity
+/// included until removeGravity). `extra` is the solver's constraint term w_iᵀ ν (0 for ABA).
+template <typename Scalar>
+Scalar articulatedOutwardStep(const Model<Scalar>& model, Workspace<Scalar>& ws, BodyIndex i,
+                              const Motion<Scalar>& a_base, const Scalar& extra) {
+  const BodyIndex p = model.parent(i);
+  const Motion<Scalar> a_in = ws.x_parent[i].applyInverse(p == kRootBody ? a_base : ws.a[p]) + ws.c[i];
+  const Scalar qdd = (ws.u[i] - dot(a_in, ws.u_force[i]) - extra) / ws.d[i];
+  ws.a[i] = a_in + model.motionSubspace(i) * qdd;
+  return qdd;
+}
+
 /// The base acceleration a_0 = −g seen in body i: purely linear, R_0iᵀ (−g).
 template <typename Scalar>
-Motion<Scalar> baseAccelerationInBody(const Workspace<Scalar>& ws, int i, const Vector3<Scalar>& gravity) {
+Motion<Scalar> baseAccelerationInBody(const Workspace<Scalar>& ws, BodyIndex i, const Vector3<Scalar>& gravity) {
   return Motion<Scalar>(-(ws.x_base[i].rotation().transpose() * gravity), Vector3<Scalar>::Zero());
+}
+
+/// Turns the accelerations of articulatedOutwardStep into true ones (as forwardKinematics writes them).
+template <typename Scalar>
+void removeGravity(const Model<Scalar>& model, Workspace<Scalar>& ws, const Vector3<Scalar>& gravity) {
+  for (BodyIndex i(0); i < model.dof(); ++i) ws.a[i] -= baseAccelerationInBody(ws, i, gravity);
 }
 
 }  // namespace detail
 
 /// q̈ = M⁻¹(τ − C q̇ − G + Σ Jᵀ f_ext). Writes q̈ (dim dof) and the workspace (ws.a holds the true
 /// body accelerations afterwards); allocates nothing.
-template <typename Scalar, typename Derived>
-void aba(const Model<Scalar>& model, Workspace<Scalar>& ws, const ConstVectorRef<Scalar>& q,
-         const ConstVectorRef<Scalar>& qd, const ConstVectorRef<Scalar>& tau, const Vector3<Scalar>& gravity,
-         const LinkWrenches<Scalar>& wrenches, Eigen::MatrixBase<Derived> const& qdd_out) {
-  auto& qdd = const_cast<Eigen::MatrixBase<Derived>&>(qdd_out);
-  forwardKinematics(model, ws, q, qd);
-  gatherExternalWrenches(model, ws, wrenches);
-  for (int i = 0; i < model.dof(); ++i) detail::initArticulatedBody(model, ws, i);
-  for (int i = model.dof() - 1; i >= 0; --i) detail::articulatedInwardStep(model, ws, i, tau[i]);
+template <typename Scalar>
+Status aba(const Model<Scalar>& model, Workspace<Scalar>& ws, const ConstVectorRef<Scalar>& q,
+           const ConstVectorRef<Scalar>& qd, const ConstVectorRef<Scalar>& tau, const Vector3<Scalar>& gravity,
+           const LinkWrenches<Scalar>& wrenches, VectorRef<Scalar> qdd) {
+  Status s = detail::checkDynamicsInput(model, ws, q, qd, gravity, wrenches);
+  if (s.ok()) s = detail::checkJointVector(tau, model.dof(), InputError::TorqueSize, InputError::NonFiniteTorque);
+  if (s.ok()) s = detail::checkOutputSize(qdd.size(), 1, model.dof(), 1);
+  if (!s.ok()) return s;
+  detail::positionSweep(model, ws, q);
+  detail::velocitySweep(model, ws, qd);
+  detail::gatherExternalWrenches(model, ws, wrenches);
+  for (BodyIndex i(0); i < model.dof(); ++i) detail::initArticulatedBody(model, ws, i);
+  for (BodyIndex i(model.dof() - 1); i >= 0; --i) detail::articulatedInwardStep(model, ws, i, tau[i]);
   const Motion<Scalar> a_base(-gravity, Vector3<Scalar>::Zero());
-  for (int i = 0; i < model.dof(); ++i) {
-    const int p = model.parent(i);
-    // Accelerations including the fictitious base acceleration −g.
-    const Motion<Scalar> a_in = ws.x_parent[i].applyInverse(p == kRootBody ? a_base : ws.a[p]) + ws.c[i];
-    qdd[i] = (ws.u[i] - dot(a_in, ws.u_force[i])) / ws.d[i];
-    ws.a[i] = a_in + model.motionSubspace(i) * qdd[i];
-  }
-  // Remove gravity so that ws.a holds true accelerations, as forwardKinematics does.
-  for (int i = 0; i < model.dof(); ++i) ws.a[i] -= detail::baseAccelerationInBody(ws, i, gravity);
+  for (BodyIndex i(0); i < model.dof(); ++i) qdd[i] = detail::articulatedOutwardStep(model, ws, i, a_base, Scalar(0));
+  detail::removeGravity(model, ws, gravity);
+  return s;
 }
 
 /// aba without external wrenches.
-template <typename Scalar, typename Derived>
-void aba(const Model<Scalar>& model, Workspace<Scalar>& ws, const ConstVectorRef<Scalar>& q,
-         const ConstVectorRef<Scalar>& qd, const ConstVectorRef<Scalar>& tau, const Vector3<Scalar>& gravity,
-         Eigen::MatrixBase<Derived> const& qdd_out) {
-  aba(model, ws, q, qd, tau, gravity, LinkWrenches<Scalar>(), qdd_out);
+template <typename Scalar>
+Status aba(const Model<Scalar>& model, Workspace<Scalar>& ws, const ConstVectorRef<Scalar>& q,
+           const ConstVectorRef<Scalar>& qd, const ConstVectorRef<Scalar>& tau, const Vector3<Scalar>& gravity,
+           VectorRef<Scalar> qdd) {
+  return aba(model, ws, q, qd, tau, gravity, LinkWrenches<Scalar>(), qdd);
 }
 
 }  // namespace vereshchagin

@@ -1,68 +1,132 @@
 #pragma once
-// Forward kinematics: poses, velocities and accelerations of every body, and of any link in any Frame.
+// Forward kinematics: poses, velocities and accelerations of every body, and of any link in any
+// ReferenceFrame.
+
+#include <stdexcept>
+#include <string>
 
 #include "vereshchagin/algorithms/workspace.hpp"
-#include "vereshchagin/model/frame.hpp"
+#include "vereshchagin/model/reference_frame.hpp"
 
 namespace vereshchagin {
 
-/// Fills ws.x_parent and ws.x_base for configuration q (dim dof).
+namespace detail {
+
+// The sweeps without the argument checks (callers have checked).
+
 template <typename Scalar>
-void forwardKinematics(const Model<Scalar>& model, Workspace<Scalar>& ws, const ConstVectorRef<Scalar>& q) {
-  for (int i = 0; i < model.dof(); ++i) {
-    ws.x_parent[i] = displacedPlacement(model.treePlacement(i), model.jointType(i), model.jointAxis(i), q[i]);
-    const int p = model.parent(i);
+void positionSweep(const Model<Scalar>& model, Workspace<Scalar>& ws, const ConstVectorRef<Scalar>& q) {
+  for (BodyIndex i(0); i < model.dof(); ++i) {
+    ws.x_parent[i] = displacedPlacement(model.treePlacement(i), model.bodyJointType(i), model.bodyJointAxis(i), q[i]);
+    const BodyIndex p = model.parent(i);
     ws.x_base[i] = p == kRootBody ? ws.x_parent[i] : ws.x_base[p] * ws.x_parent[i];
   }
 }
 
-/// Also fills the body velocities ws.v and velocity-product accelerations ws.c.
 template <typename Scalar>
-void forwardKinematics(const Model<Scalar>& model, Workspace<Scalar>& ws, const ConstVectorRef<Scalar>& q,
-                       const ConstVectorRef<Scalar>& qd) {
-  forwardKinematics(model, ws, q);
-  for (int i = 0; i < model.dof(); ++i) {
-    const int p = model.parent(i);
+void velocitySweep(const Model<Scalar>& model, Workspace<Scalar>& ws, const ConstVectorRef<Scalar>& qd) {
+  for (BodyIndex i(0); i < model.dof(); ++i) {
+    const BodyIndex p = model.parent(i);
     const Motion<Scalar> joint_velocity = model.motionSubspace(i) * qd[i];
     ws.v[i] = p == kRootBody ? joint_velocity : ws.x_parent[i].applyInverse(ws.v[p]) + joint_velocity;
     ws.c[i] = ws.v[i].cross(joint_velocity);
   }
 }
 
-/// Also fills the true body accelerations ws.a (gravity is not an acceleration here).
 template <typename Scalar>
-void forwardKinematics(const Model<Scalar>& model, Workspace<Scalar>& ws, const ConstVectorRef<Scalar>& q,
-                       const ConstVectorRef<Scalar>& qd, const ConstVectorRef<Scalar>& qdd) {
-  forwardKinematics(model, ws, q, qd);
-  for (int i = 0; i < model.dof(); ++i) {
-    const int p = model.parent(i);
+void accelerationSweep(const Model<Scalar>& model, Workspace<Scalar>& ws, const ConstVectorRef<Scalar>& qdd) {
+  for (BodyIndex i(0); i < model.dof(); ++i) {
+    const BodyIndex p = model.parent(i);
     const Motion<Scalar> a_joint = model.motionSubspace(i) * qdd[i] + ws.c[i];
     ws.a[i] = p == kRootBody ? a_joint : ws.x_parent[i].applyInverse(ws.a[p]) + a_joint;
   }
 }
 
+/// Throws std::out_of_range for a link index past the end (the value-returning accessors below:
+/// an index that did not come from this model is a programming error).
+template <typename Scalar>
+void requireLink(const Model<Scalar>& model, LinkIndex link, const char* function) {
+  if (!link.isValid() || link >= model.linkCount())
+    throw std::out_of_range(std::string(function) + ": link index " + std::to_string(link.value()) + " out of range (" +
+                            std::to_string(model.linkCount()) + " links)");
+}
+
+}  // namespace detail
+
+namespace detail {
+
+/// The workspace and q (every algorithm's first checks).
+template <typename Scalar>
+Status checkConfiguration(const Model<Scalar>& model, const Workspace<Scalar>& ws, const ConstVectorRef<Scalar>& q) {
+  Status s = checkWorkspace(ws.fits(model));
+  if (s.ok()) s = checkJointVector(q, model.dof(), InputError::ConfigurationSize, InputError::NonFiniteConfiguration);
+  return s;
+}
+
+}  // namespace detail
+
+// Every overload checks all its arguments before it writes anything.
+
+/// Fills ws.x_parent and ws.x_base for configuration q (dim dof).
+template <typename Scalar>
+Status forwardKinematics(const Model<Scalar>& model, Workspace<Scalar>& ws, const ConstVectorRef<Scalar>& q) {
+  const Status s = detail::checkConfiguration(model, ws, q);
+  if (s.ok()) detail::positionSweep(model, ws, q);
+  return s;
+}
+
+/// Also fills the body velocities ws.v and velocity-product accelerations ws.c.
+template <typename Scalar>
+Status forwardKinematics(const Model<Scalar>& model, Workspace<Scalar>& ws, const ConstVectorRef<Scalar>& q,
+                         const ConstVectorRef<Scalar>& qd) {
+  Status s = detail::checkConfiguration(model, ws, q);
+  if (s.ok()) s = detail::checkJointVector(qd, model.dof(), InputError::VelocitySize, InputError::NonFiniteVelocity);
+  if (!s.ok()) return s;
+  detail::positionSweep(model, ws, q);
+  detail::velocitySweep(model, ws, qd);
+  return s;
+}
+
+/// Also fills the true body accelerations ws.a (gravity is not an acceleration here).
+template <typename Scalar>
+Status forwardKinematics(const Model<Scalar>& model, Workspace<Scalar>& ws, const ConstVectorRef<Scalar>& q,
+                         const ConstVectorRef<Scalar>& qd, const ConstVectorRef<Scalar>& qdd) {
+  Status s = detail::checkConfiguration(model, ws, q);
+  if (s.ok()) s = detail::checkJointVector(qd, model.dof(), InputError::VelocitySize, InputError::NonFiniteVelocity);
+  if (s.ok()) s = detail::checkJointVector(qdd, model.dof(), InputError::AccelerationSize, InputError::NonFiniteAcceleration);
+  if (!s.ok()) return s;
+  detail::positionSweep(model, ws, q);
+  detail::velocitySweep(model, ws, qd);
+  detail::accelerationSweep(model, ws, qdd);
+  return s;
+}
+
 /// Pose of the body frame in the root frame (identity for the root body). Needs forwardKinematics.
 template <typename Scalar>
-Transform<Scalar> bodyPose(const Workspace<Scalar>& ws, int body) {
+Transform<Scalar> bodyPose(const Workspace<Scalar>& ws, BodyIndex body) {
   return body == kRootBody ? Transform<Scalar>() : ws.x_base[body];
 }
 
-/// Pose of the link frame in the root frame. Needs forwardKinematics(q).
+/// Pose of the link frame in the root frame. Needs forwardKinematics(q). Throws std::out_of_range for
+/// a link index past the end.
 template <typename Scalar>
-Transform<Scalar> linkPose(const Model<Scalar>& model, const Workspace<Scalar>& ws, int link) {
-  return bodyPose(ws, model.linkBody(link)) * model.linkPlacement(link);
+Transform<Scalar> linkPose(const Model<Scalar>& model, const Workspace<Scalar>& ws, LinkIndex link) {
+  detail::requireLink(model, link, "linkPose");
+  return bodyPose(ws, model.bodyOfLink(link)) * model.linkPlacement(link);
 }
 
 /// Pose of `frame` of `link` in the frame of the body the link belongs to: X_body,F. A motion in F is
-/// X.applyInverse(v_body); a force given in F acts on the body as X * f_F.
+/// X.applyInverse(v_body); a force given in F acts on the body as X * f_F. Needs forwardKinematics(q).
 template <typename Scalar>
-Transform<Scalar> frameInBody(const Model<Scalar>& model, const Workspace<Scalar>& ws, int link, Frame frame) {
+Transform<Scalar> frameInBody(const Model<Scalar>& model, const Workspace<Scalar>& ws, LinkIndex link,
+                              ReferenceFrame frame) {
+  detail::requireLink(model, link, "frameInBody");
   const Transform<Scalar>& placement = model.linkPlacement(link);
   switch (frame) {
-    case Frame::Link: return placement;
-    case Frame::Base: return bodyPose(ws, model.linkBody(link)).inverse();
-    case Frame::LinkBaseAligned: {
-      const Matrix3<Scalar> r_base_body = bodyPose(ws, model.linkBody(link)).rotation();
+    case ReferenceFrame::Link: return placement;
+    case ReferenceFrame::Base: return bodyPose(ws, model.bodyOfLink(link)).inverse();
+    case ReferenceFrame::BaseAligned: {
+      const Matrix3<Scalar> r_base_body = bodyPose(ws, model.bodyOfLink(link)).rotation();
       return Transform<Scalar>(r_base_body.transpose(), placement.translation());
     }
   }
@@ -71,10 +135,10 @@ Transform<Scalar> frameInBody(const Model<Scalar>& model, const Workspace<Scalar
 
 /// Spatial velocity of the link in `frame`. Needs forwardKinematics(q, q̇).
 template <typename Scalar>
-Motion<Scalar> linkVelocity(const Model<Scalar>& model, const Workspace<Scalar>& ws, int link, Frame frame) {
-  const int b = model.linkBody(link);
-  if (b == kRootBody) return Motion<Scalar>();
-  return frameInBody(model, ws, link, frame).applyInverse(ws.v[b]);
+Motion<Scalar> linkVelocity(const Model<Scalar>& model, const Workspace<Scalar>& ws, LinkIndex link, ReferenceFrame frame) {
+  const Transform<Scalar> x = frameInBody(model, ws, link, frame);
+  const BodyIndex b = model.bodyOfLink(link);
+  return b == kRootBody ? Motion<Scalar>() : x.applyInverse(ws.v[b]);
 }
 
 /// Converts a spatial acceleration in `frame` of the link to the requested kind (Classical adds ω × v
@@ -85,13 +149,14 @@ Motion<Scalar> toAccelerationKind(const Motion<Scalar>& a_spatial, const Motion<
   return Motion<Scalar>(a_spatial.linear() + v.angular().cross(v.linear()), a_spatial.angular());
 }
 
-/// True acceleration of the link in `frame`. Needs forwardKinematics(q, q̇, q̈).
+/// True acceleration of the link in `frame`, from ws.a: after forwardKinematics(q, q̇, q̈), rnea, aba
+/// or HybridDynamics::compute.
 template <typename Scalar>
-Motion<Scalar> linkAcceleration(const Model<Scalar>& model, const Workspace<Scalar>& ws, int link, Frame frame,
-                                AccelerationKind kind) {
-  const int b = model.linkBody(link);
-  if (b == kRootBody) return Motion<Scalar>();
+Motion<Scalar> linkAcceleration(const Model<Scalar>& model, const Workspace<Scalar>& ws, LinkIndex link,
+                                ReferenceFrame frame, AccelerationKind kind) {
   const Transform<Scalar> x = frameInBody(model, ws, link, frame);
+  const BodyIndex b = model.bodyOfLink(link);
+  if (b == kRootBody) return Motion<Scalar>();
   return toAccelerationKind(x.applyInverse(ws.a[b]), x.applyInverse(ws.v[b]), kind);
 }
 

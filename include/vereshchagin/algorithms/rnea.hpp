@@ -5,36 +5,58 @@
 
 namespace vereshchagin {
 
+namespace detail {
+
+/// The checks every dynamics call shares: the workspace, q, q̇, gravity and the wrenches.
+template <typename Scalar>
+Status checkDynamicsInput(const Model<Scalar>& model, const Workspace<Scalar>& ws, const ConstVectorRef<Scalar>& q,
+                          const ConstVectorRef<Scalar>& qd, const Vector3<Scalar>& gravity,
+                          const LinkWrenches<Scalar>& wrenches) {
+  Status s = checkConfiguration(model, ws, q);
+  if (s.ok()) s = checkJointVector(qd, model.dof(), InputError::VelocitySize, InputError::NonFiniteVelocity);
+  if (s.ok() && !gravity.allFinite()) s = Status::failure(InputError::NonFiniteGravity);
+  if (s.ok()) s = checkWrenches(model, wrenches);
+  return s;
+}
+
+}  // namespace detail
+
 /// τ = M(q) q̈ + C(q, q̇) q̇ + G(q) − Σ Jᵀ f_ext: the joint torques that realise q̈ under gravity
 /// (a physical vector in the root frame, e.g. (0, 0, −9.81)) and the external wrenches.
-/// Writes τ (dim dof) and the workspace's kinematics; allocates nothing.
-template <typename Scalar, typename Derived>
-void rnea(const Model<Scalar>& model, Workspace<Scalar>& ws, const ConstVectorRef<Scalar>& q,
-          const ConstVectorRef<Scalar>& qd, const ConstVectorRef<Scalar>& qdd, const Vector3<Scalar>& gravity,
-          const LinkWrenches<Scalar>& wrenches, Eigen::MatrixBase<Derived> const& tau_out) {
-  auto& tau = const_cast<Eigen::MatrixBase<Derived>&>(tau_out);
-  forwardKinematics(model, ws, q, qd, qdd);
-  gatherExternalWrenches(model, ws, wrenches);
+/// Writes τ (dim dof) and the workspace's kinematics (ws.a: the true accelerations); allocates nothing.
+template <typename Scalar>
+Status rnea(const Model<Scalar>& model, Workspace<Scalar>& ws, const ConstVectorRef<Scalar>& q,
+            const ConstVectorRef<Scalar>& qd, const ConstVectorRef<Scalar>& qdd, const Vector3<Scalar>& gravity,
+            const LinkWrenches<Scalar>& wrenches, VectorRef<Scalar> tau) {
+  Status s = detail::checkDynamicsInput(model, ws, q, qd, gravity, wrenches);
+  if (s.ok()) s = detail::checkJointVector(qdd, model.dof(), InputError::AccelerationSize, InputError::NonFiniteAcceleration);
+  if (s.ok()) s = detail::checkOutputSize(tau.size(), 1, model.dof(), 1);
+  if (!s.ok()) return s;
+  detail::positionSweep(model, ws, q);
+  detail::velocitySweep(model, ws, qd);
+  detail::accelerationSweep(model, ws, qdd);
+  detail::gatherExternalWrenches(model, ws, wrenches);
   // Gravity enters as a fictitious upward acceleration of the base: a_0 = −g.
   const Motion<Scalar> a_base(-gravity, Vector3<Scalar>::Zero());
-  for (int i = 0; i < model.dof(); ++i) {
+  for (BodyIndex i(0); i < model.dof(); ++i) {
     const Motion<Scalar> a_gravity = ws.x_base[i].applyInverse(a_base);
     const RigidBodyInertia<Scalar>& inertia = model.bodyInertia(i);
     ws.f[i] = inertia * Motion<Scalar>(ws.a[i] + a_gravity) + crossDual(ws.v[i], inertia * ws.v[i]) - ws.f_ext[i];
   }
-  for (int i = model.dof() - 1; i >= 0; --i) {
+  for (BodyIndex i(model.dof() - 1); i >= 0; --i) {
     tau[i] = dot(model.motionSubspace(i), ws.f[i]) + model.rotorInertia(i) * qdd[i];
-    const int p = model.parent(i);
+    const BodyIndex p = model.parent(i);
     if (p != kRootBody) ws.f[p] += ws.x_parent[i] * ws.f[i];
   }
+  return s;
 }
 
 /// rnea without external wrenches.
-template <typename Scalar, typename Derived>
-void rnea(const Model<Scalar>& model, Workspace<Scalar>& ws, const ConstVectorRef<Scalar>& q,
-          const ConstVectorRef<Scalar>& qd, const ConstVectorRef<Scalar>& qdd, const Vector3<Scalar>& gravity,
-          Eigen::MatrixBase<Derived> const& tau_out) {
-  rnea(model, ws, q, qd, qdd, gravity, LinkWrenches<Scalar>(), tau_out);
+template <typename Scalar>
+Status rnea(const Model<Scalar>& model, Workspace<Scalar>& ws, const ConstVectorRef<Scalar>& q,
+            const ConstVectorRef<Scalar>& qd, const ConstVectorRef<Scalar>& qdd, const Vector3<Scalar>& gravity,
+            VectorRef<Scalar> tau) {
+  return rnea(model, ws, q, qd, qdd, gravity, LinkWrenches<Scalar>(), tau);
 }
 
 }  // namespace vereshchagin

@@ -1,9 +1,15 @@
 #pragma once
-// Per-call results and scratch space of the classical algorithms (Pinocchio's Model/Data split):
-// sized once from a model, then reused by every call without allocating. One workspace per thread.
+// Per-call results and scratch space of the algorithms (Pinocchio's Model/Data split): sized once from
+// a model, then reused by every call without allocating. One workspace per thread. A workspace
+// remembers the topology fingerprint of the model it was sized for; every algorithm checks it.
+//
+// All body quantities are in body coordinates (the frame of the body's own link, Model::linkOfBody).
 
+#include <cmath>
+#include <cstdint>
 #include <vector>
 
+#include "vereshchagin/algorithms/status.hpp"
 #include "vereshchagin/model/model.hpp"
 #include "vereshchagin/spatial/articulated_body_inertia.hpp"
 
@@ -11,30 +17,49 @@ namespace vereshchagin {
 
 namespace detail {
 template <typename Scalar>
-struct ConstVectorRefOf {
-  using type = Eigen::Ref<const VectorX<Scalar>>;
+struct RefsOf {
+  using ConstVector = Eigen::Ref<const VectorX<Scalar>>;
+  using Vector = Eigen::Ref<VectorX<Scalar>>;
+  using Matrix = Eigen::Ref<MatrixX<Scalar>>;
 };
 }  // namespace detail
 
-/// Read-only joint-space vector argument: accepts VectorX, Maps and contiguous blocks without copying.
-/// (Written through a nested type so that Scalar is deduced from the model, never from the vector.)
+// Argument types of the algorithms: they bind to VectorX / MatrixX, Maps and contiguous blocks
+// without copying. (Written through a nested type so that Scalar is deduced from the model, never
+// from the vector.)
+/// Read-only joint-space vector.
 template <typename Scalar>
-using ConstVectorRef = typename detail::ConstVectorRefOf<Scalar>::type;
+using ConstVectorRef = typename detail::RefsOf<Scalar>::ConstVector;
+/// Joint-space output vector (sized by the caller; the algorithms check the size, never resize).
+template <typename Scalar>
+using VectorRef = typename detail::RefsOf<Scalar>::Vector;
+/// Output matrix (sized by the caller).
+template <typename Scalar>
+using MatrixRef = typename detail::RefsOf<Scalar>::Matrix;
 
 template <typename Scalar>
 struct Workspace {
   explicit Workspace(const Model<Scalar>& model)
-      : dof(model.dof()),
+      : dof(model.dof()), link_count(model.linkCount()), model_fingerprint(model.fingerprint()),
         x_parent(dof), x_base(dof), v(dof), a(dof), c(dof), f(dof), f_ext(dof),
         inertia_composite(dof), inertia_articulated(dof), bias_articulated(dof), u_force(dof),
         d(VectorX<Scalar>::Zero(dof)), u(VectorX<Scalar>::Zero(dof)) {}
 
+  /// True when the workspace was sized for a model of this topology.
+  bool fits(const Model<Scalar>& model) const {
+    return model.fingerprint() == model_fingerprint && model.dof() == dof && model.linkCount() == link_count;
+  }
+
   int dof;
+  int link_count;
+  std::uint64_t model_fingerprint;
   // Written by forwardKinematics (and by every algorithm that needs them):
   std::vector<Transform<Scalar>> x_parent;  ///< pose of body i in its parent body's frame at q
   std::vector<Transform<Scalar>> x_base;    ///< pose of body i in the root frame at q
   std::vector<Motion<Scalar>> v;            ///< body velocity, body coordinates
-  std::vector<Motion<Scalar>> a;            ///< true body acceleration (no gravity), body coordinates
+  /// True body acceleration (no gravity), body coordinates: written by forwardKinematics(q, q̇, q̈),
+  /// rnea, aba and HybridDynamics::compute.
+  std::vector<Motion<Scalar>> a;
   std::vector<Motion<Scalar>> c;            ///< velocity-product acceleration v × S q̇, body coordinates
   // Scratch of RNEA, CRBA and ABA:
   std::vector<Force<Scalar>> f;                                ///< RNEA: body force transmitted by the joint
@@ -46,5 +71,41 @@ struct Workspace {
   VectorX<Scalar> d;                                           ///< ABA: D = Sᵀ I^A S + rotor inertia
   VectorX<Scalar> u;                                           ///< ABA: u = τ − Sᵀ p^A
 };
+
+namespace detail {
+
+template <typename T>
+bool isFiniteScalar(const T& x) {
+  using std::isfinite;
+  return isfinite(x);
+}
+
+inline Status checkWorkspace(bool fits) { return fits ? Status::success() : Status::failure(InputError::WorkspaceMismatch); }
+
+/// Length `n` and finite entries, or the given errors (row = the first non-finite entry).
+template <typename V>
+Status checkJointVector(const V& v, int n, InputError size_error, InputError finite_error) {
+  using std::isfinite;
+  if (v.size() != n) return Status::failure(size_error, -1, -1, n, static_cast<int>(v.size()));
+  for (Eigen::Index k = 0; k < v.size(); ++k)
+    if (!isfinite(v[k])) return Status::failure(finite_error, -1, static_cast<int>(k));
+  return Status::success();
+}
+
+inline Status checkOutputSize(Eigen::Index rows, Eigen::Index cols, Eigen::Index expected_rows, Eigen::Index expected_cols) {
+  if (rows == expected_rows && cols == expected_cols) return Status::success();
+  Status s = Status::failure(InputError::OutputSize, -1, -1, static_cast<int>(expected_rows), static_cast<int>(rows));
+  s.expected_cols = static_cast<int>(expected_cols);
+  s.actual_cols = static_cast<int>(cols);
+  return s;
+}
+
+template <typename Scalar>
+Status checkLink(const Model<Scalar>& model, LinkIndex link, int item = -1) {
+  if (link.isValid() && link < model.linkCount()) return Status::success();
+  return Status::failure(InputError::LinkOutOfRange, item, -1, model.linkCount(), link.value());
+}
+
+}  // namespace detail
 
 }  // namespace vereshchagin

@@ -1,13 +1,13 @@
 #pragma once
 // The singularity report: what a solve revealed about the task — rank, status, the spectrum of the
-// unit-scaled coupling matrix, the lost directions in constraint space and as wrenches at the
+// unit-scaled coupling matrix, the lost combinations of rows and the wrenches they put on the
 // constrained links, which constraint set lost which directions (in words), what could not be met,
 // and where along the inward sweep the rank stopped growing.
-// Built after compute() from the solver and its policy; allocates (not for the real-time loop).
+// Built after compute() from the solver and its policy; allocates (not for the real-time loop), and
+// takes O(n m³) for n bodies and m rows.
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -15,18 +15,21 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 
+#include "vereshchagin/diagnostics/words.hpp"
 #include "vereshchagin/solver/hybrid_dynamics.hpp"
 
 namespace vereshchagin {
 
-/// One lost direction as the wrench it puts on one constraint set's link (in that set's frame).
+/// One lost combination as the wrench it puts on one constraint set's link (in that set's frame).
 template <typename Scalar>
 struct LostWrench {
   int direction;   ///< column of lost_combinations
   int constraint;  ///< constraint set index
-  int link;
-  Frame frame;
-  Force<Scalar> wrench;  ///< A_k n_k: the combination's rows of this set, as a unit-force combination
+  LinkIndex link;
+  ReferenceFrame frame;
+  /// A_k n_k: the combination's rows of this set, as a unit-force combination. Exactly zero when it
+  /// is zero to rounding (rows of the set that repeat each other), and then named as nothing.
+  Force<Scalar> wrench;
 };
 
 /// What one constraint set lost: the part of the lost subspace that lies on this set's rows, and the
@@ -35,8 +38,8 @@ struct LostWrench {
 template <typename Scalar>
 struct LostOnSet {
   int constraint = 0;  ///< constraint set index, in the order the sets were given
-  int link = 0;
-  Frame frame = Frame::Base;
+  LinkIndex link;
+  ReferenceFrame frame = ReferenceFrame::Base;
   /// Orthonormal basis (m_k × j) of the lost combinations restricted to this set's rows: the span of
   /// the rows of lost_combinations that belong to the set. j = how many of its rows take part in a loss.
   MatrixX<Scalar> rows;
@@ -63,8 +66,8 @@ struct SingularityReport {
   bool singular_values_from_policy = false;
   /// Largest / smallest kept singular value (1 when nothing is kept).
   Scalar condition_number = Scalar(1);
-  /// Orthonormal basis of the lost directions in constraint space (m × (m − rank)), rows in the
-  /// order the constraints were given.
+  /// Orthonormal basis of the lost combinations of rows (m × (m − rank)), rows in the order the
+  /// constraints were given: the policy's lostCombinations().
   MatrixX<Scalar> lost_combinations;
   /// Each lost combination as the wrench it puts on each set it touches (one entry per pair).
   std::vector<LostWrench<Scalar>> lost_directions;
@@ -88,6 +91,16 @@ struct HasScaledEigenvalues : std::false_type {};
 template <typename P>
 struct HasScaledEigenvalues<P, std::void_t<decltype(std::declval<const P&>().scaledEigenvalues())>> : std::true_type {};
 
+// The helpers below depend on the Scalar only (not on the policy): vereshchagin/precompiled.hpp
+// instantiates them once for double.
+
+/// Eigenvalues of a symmetric matrix, descending, negative rounding clipped to zero.
+template <typename Scalar>
+VectorX<Scalar> descendingEigenvalues(const MatrixX<Scalar>& symmetric) {
+  Eigen::SelfAdjointEigenSolver<MatrixX<Scalar>> eig(symmetric, Eigen::EigenvaluesOnly);
+  return eig.eigenvalues().reverse().cwiseMax(Scalar(0));
+}
+
 /// Rank of a PSD matrix under the policies' rule: rows at or below `lost` of the largest diagonal are
 /// not amplified, the rest unit-scaled, eigenvalues at or below `lost` of the largest are lost.
 template <typename Scalar>
@@ -108,62 +121,6 @@ int scaledRank(const MatrixX<Scalar>& l, const CouplingThresholds<Scalar>& t) {
   return rank;
 }
 
-}  // namespace detail
-
-/// A direction in words when it is (up to sign and scale) a coordinate axis — "linear z" — else empty.
-template <typename Scalar>
-std::string axisName(const Vector6<Scalar>& v, const Scalar& tolerance = Scalar(1e-6)) {
-  static const char* const names[6] = {"linear x", "linear y", "linear z", "angular x", "angular y", "angular z"};
-  using std::abs;
-  const Scalar norm = v.norm();
-  if (!(norm > Scalar(0))) return "";
-  for (int k = 0; k < 6; ++k)
-    if (abs(abs(v[k]) / norm - Scalar(1)) < tolerance) return names[k];
-  return "";
-}
-
-/// The subspace spanned by the columns of `basis` (6 × k, orthonormal) in words: the coordinate axes
-/// that span it ("linear y, linear z, angular x") when there are k of them, else an empty string.
-template <typename Scalar>
-std::string subspaceInWords(const Eigen::Matrix<Scalar, 6, Eigen::Dynamic>& basis, const Scalar& tolerance = Scalar(1e-6)) {
-  static const char* const names[6] = {"linear x", "linear y", "linear z", "angular x", "angular y", "angular z"};
-  if (basis.cols() == 0) return "none";
-  std::string words;
-  int count = 0;
-  for (int k = 0; k < 6; ++k)
-    if (basis.row(k).norm() > Scalar(1) - tolerance) words += (count++ ? ", " : "") + std::string(names[k]);
-  return count == basis.cols() ? words : "";
-}
-
-/// The subspace spanned by the columns of `basis` (6 × k, orthonormal) for people: the coordinate axes
-/// when they span it (subspaceInWords), else each basis vector, sign chosen so that its largest entry is
-/// positive, to 3 digits: "[0 0.8 -0.6 0 0 0] [1 0 0 0 0 0]". "none" for k = 0. `axis_aligned` (optional)
-/// tells which of the two it is.
-template <typename Scalar>
-std::string describeSubspace(const Eigen::Matrix<Scalar, 6, Eigen::Dynamic>& basis, bool* axis_aligned = nullptr,
-                             const Scalar& tolerance = Scalar(1e-6)) {
-  const std::string words = subspaceInWords(basis, tolerance);
-  if (axis_aligned != nullptr) *axis_aligned = !words.empty();
-  if (!words.empty()) return words;
-  std::string vectors;
-  char buffer[32];
-  for (Eigen::Index j = 0; j < basis.cols(); ++j) {
-    Eigen::Index largest = 0;
-    basis.col(j).cwiseAbs().maxCoeff(&largest);
-    const double sign = basis(largest, j) < Scalar(0) ? -1.0 : 1.0;
-    vectors += j ? " [" : "[";
-    for (Eigen::Index k = 0; k < 6; ++k) {
-      const double x = sign * static_cast<double>(basis(k, j));
-      std::snprintf(buffer, sizeof buffer, "%s%.3g", k ? " " : "", std::abs(x) < 5e-4 ? 0.0 : x);
-      vectors += buffer;
-    }
-    vectors += "]";
-  }
-  return vectors;
-}
-
-namespace detail {
-
 /// Orthonormal basis of the column span of `v` (rows × k): left singular vectors whose singular value
 /// exceeds `tolerance` (absolute).
 template <typename Scalar>
@@ -173,6 +130,36 @@ MatrixX<Scalar> orthonormalSpan(const MatrixX<Scalar>& v, const Scalar& toleranc
   int rank = 0;
   for (Eigen::Index k = 0; k < svd.singularValues().size(); ++k) rank += svd.singularValues()[k] > tolerance ? 1 : 0;
   return svd.matrixU().leftCols(rank);
+}
+
+/// The largest column norm of a set's directions: the scale rounding is measured against.
+template <typename Scalar>
+Scalar columnScale(const AccelerationConstraint<Scalar>& set) {
+  Scalar scale(0);
+  for (Eigen::Index j = 0; j < set.directions.cols(); ++j) scale = std::max<Scalar>(scale, set.directions.col(j).norm());
+  return scale;
+}
+
+/// Each lost combination as the wrench it puts on every set it touches (SingularityReport::lost_directions).
+template <typename Scalar>
+std::vector<LostWrench<Scalar>> lostWrenches(const MatrixX<Scalar>& lost_combinations,
+                                             const AccelerationConstraints<Scalar>& constraints) {
+  std::vector<LostWrench<Scalar>> out;
+  for (Eigen::Index j = 0; j < lost_combinations.cols(); ++j) {
+    int offset = 0;
+    for (int k = 0; k < static_cast<int>(constraints.size()); ++k) {
+      const auto& set = constraints[k];
+      const int count = static_cast<int>(set.directions.cols());
+      const VectorX<Scalar> part = lost_combinations.col(j).segment(offset, count);
+      offset += count;
+      // The basis is orthonormal: a part below 1e-9 is rounding left by the decomposition.
+      if (!(part.norm() > Scalar(1e-9))) continue;
+      Vector6<Scalar> wrench = set.directions * part;
+      if (!(wrench.norm() > Scalar(1e-9) * columnScale(set) * part.norm())) wrench.setZero();
+      out.push_back(LostWrench<Scalar>{static_cast<int>(j), k, set.link, set.frame, Force<Scalar>::fromVector(wrench)});
+    }
+  }
+  return out;
 }
 
 /// Which directions each set lost (SingularityReport::lost_by_set) from the lost combinations (user order).
@@ -190,13 +177,11 @@ std::vector<LostOnSet<Scalar>> lostBySet(const MatrixX<Scalar>& lost_combination
     MatrixX<Scalar> rows = orthonormalSpan<Scalar>(lost_combinations.middleRows(offset, count), Scalar(1e-9));
     offset += count;
     if (rows.cols() == 0) continue;
-    Scalar column_scale(0);
-    for (int j = 0; j < count; ++j) column_scale = std::max<Scalar>(column_scale, set.directions.col(j).norm());
     LostOnSet<Scalar> lost;
     lost.constraint = k;
     lost.link = set.link;
     lost.frame = set.frame;
-    lost.wrenches = orthonormalSpan<Scalar>(MatrixX<Scalar>(set.directions * rows), Scalar(1e-9) * column_scale);
+    lost.wrenches = orthonormalSpan<Scalar>(MatrixX<Scalar>(set.directions * rows), Scalar(1e-9) * columnScale(set));
     lost.rows = std::move(rows);
     if (lost.wrenches.cols() == 0) {
       lost.words = "redundant rows (no wrench direction lost)";
@@ -206,6 +191,27 @@ std::vector<LostOnSet<Scalar>> lostBySet(const MatrixX<Scalar>& lost_combination
     out.push_back(std::move(lost));
   }
   return out;
+}
+
+/// rank_by_joint: the terms w_j w_jᵀ / D_j are accumulated into one matrix from the last body to the
+/// first. Terms of bodies outside body i's subtree never touch the subtree's column block (their
+/// columns belong to other subtrees), so when the sweep reaches i that block is exactly the subtree's
+/// coupling matrix: one pass, no sums per subtree.
+template <typename Scalar, typename Policy>
+std::vector<int> rankByJoint(const HybridDynamics<Scalar, Policy>& solver) {
+  const int n = solver.model().dof();
+  const int m = solver.constraintRows();
+  std::vector<int> ranks(n, 0);
+  const MatrixX<Scalar>& w = solver.couplingTerms();
+  const VectorX<Scalar>& d = solver.jointArticulatedInertias();
+  MatrixX<Scalar> sum = MatrixX<Scalar>::Zero(m, m);
+  for (BodyIndex i(n - 1); i >= 0; --i) {
+    const int cb = solver.subtreeColumnBegin(i), cc = solver.subtreeColumnEnd(i) - cb;
+    if (cc == 0) continue;
+    sum.block(cb, cb, cc, cc).noalias() += w.col(i).segment(cb, cc) * (w.col(i).segment(cb, cc).transpose() / d[i]);
+    ranks[i] = scaledRank(MatrixX<Scalar>(sum.block(cb, cb, cc, cc)), solver.policy().thresholds());
+  }
+  return ranks;
 }
 
 }  // namespace detail
@@ -219,12 +225,13 @@ SingularityReport<Scalar> singularityReport(const HybridDynamics<Scalar, Policy>
   SingularityReport<Scalar> r;
   r.constraints = m;
   r.unmet = solver.unmet();
-  const Model<Scalar>& model = solver.model();
-  r.rank_by_joint.assign(model.dof(), 0);
+  r.rank_by_joint.assign(solver.model().dof(), 0);
+  r.lost_combinations.setZero(m, 0);
   if (m == 0) return r;
   r.rank = policy.rank();
-  r.status = policy.status();
+  r.status = policy.info();
 
+  // The spectrum of L̃ (from the policy if it has it) and of L.
   const MatrixX<Scalar> l = solver.couplingMatrix();  // user order
   VectorX<Scalar> scale_user(m);
   for (int c = 0; c < m; ++c) scale_user[solver.internalToUserColumn(c)] = policy.scaling()[c];
@@ -232,43 +239,20 @@ SingularityReport<Scalar> singularityReport(const HybridDynamics<Scalar, Policy>
     r.singular_values = policy.scaledEigenvalues();
     r.singular_values_from_policy = true;
   } else {
-    const MatrixX<Scalar> scaled = scale_user.cwiseInverse().asDiagonal() * l * scale_user.cwiseInverse().asDiagonal();
-    Eigen::SelfAdjointEigenSolver<MatrixX<Scalar>> eig(scaled, Eigen::EigenvaluesOnly);
-    r.singular_values = eig.eigenvalues().reverse().cwiseMax(Scalar(0));
+    r.singular_values = detail::descendingEigenvalues<Scalar>(
+        MatrixX<Scalar>(scale_user.cwiseInverse().asDiagonal() * l * scale_user.cwiseInverse().asDiagonal()));
   }
   if (r.rank > 0) r.condition_number = r.singular_values[0] / r.singular_values[r.rank - 1];
-  Eigen::SelfAdjointEigenSolver<MatrixX<Scalar>> eig_l(l, Eigen::EigenvaluesOnly);
-  r.inverse_effective_masses = eig_l.eigenvalues().reverse().cwiseMax(Scalar(0));
+  r.inverse_effective_masses = detail::descendingEigenvalues<Scalar>(l);
 
-  // Lost directions, rows back in the user's order.
-  const auto lost = policy.lostDirections();
+  // Lost combinations, rows back in the user's order.
+  const auto lost = policy.lostCombinations();
   r.lost_combinations.setZero(m, lost.cols());
-  for (int c = 0; c < m; ++c) r.lost_combinations.row(solver.internalToUserColumn(c)) = lost.row(c);
-  for (int j = 0; j < lost.cols(); ++j) {
-    int offset = 0;
-    for (int k = 0; k < static_cast<int>(constraints.size()); ++k) {
-      const auto& set = constraints[k];
-      const int count = static_cast<int>(set.directions.cols());
-      const VectorX<Scalar> part = r.lost_combinations.col(j).segment(offset, count);
-      offset += count;
-      if (!(part.norm() > Scalar(1e-9))) continue;
-      r.lost_directions.push_back(
-          LostWrench<Scalar>{j, k, set.link, set.frame, Force<Scalar>::fromVector(Vector6<Scalar>(set.directions * part))});
-    }
-  }
+  if (lost.cols() > 0)  // (a row of an m × 0 block would offset a null pointer)
+    for (int c = 0; c < m; ++c) r.lost_combinations.row(solver.internalToUserColumn(c)) = lost.row(c);
+  r.lost_directions = detail::lostWrenches(r.lost_combinations, constraints);
   r.lost_by_set = detail::lostBySet(r.lost_combinations, constraints);
-
-  // Rank after each joint: the terms of the joint's subtree (bodies [i, end)) on its columns.
-  const MatrixX<Scalar>& w = solver.couplingTerms();
-  const VectorX<Scalar>& d = solver.jointArticulatedInertias();
-  for (int i = 0; i < model.dof(); ++i) {
-    const int cb = solver.subtreeColumnBegin(i), cc = solver.subtreeColumnEnd(i) - cb;
-    if (cc == 0) continue;
-    MatrixX<Scalar> partial = MatrixX<Scalar>::Zero(cc, cc);
-    for (int j = i; j < solver.subtreeBodyEnd(i); ++j)
-      partial += w.col(j).segment(cb, cc) * w.col(j).segment(cb, cc).transpose() / d[j];
-    r.rank_by_joint[i] = detail::scaledRank(partial, policy.thresholds());
-  }
+  r.rank_by_joint = detail::rankByJoint(solver);
   return r;
 }
 

@@ -3,9 +3,10 @@
 // Every check names the offending link or joint; the model that comes out is immutable.
 
 #include <cmath>
-#include <functional>
-#include <set>
-#include <sstream>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
 
 #include "vereshchagin/model/model.hpp"
 
@@ -60,9 +61,24 @@ class ModelBuilder {
   }
 
   /// Validates the description and builds the model; throws ModelError naming what is wrong.
+  /// Linear in the number of links (up to the name lookups), and iterative: any depth works.
   Model<Scalar> build(const BuildOptions& options = BuildOptions()) const;
 
  private:
+  /// The tree the joints describe, in the builder's (input) numbering.
+  struct Topology {
+    std::map<std::string, int> link_of_name;
+    std::vector<int> parent_joint;              ///< per link: the joint whose child it is, or −1
+    std::vector<std::vector<int>> child_joints;  ///< per link: its child joints, in the order added
+    int root = -1;
+  };
+
+  Topology checkTopology() const;
+  void checkValues(const BuildOptions& options) const;
+  std::vector<int> modelOrder(const Topology& topology) const;
+  Model<Scalar> fill(const Topology& topology, const std::vector<int>& order) const;
+  static void checkEveryJointMovesMass(const Model<Scalar>& m);
+
   std::vector<LinkDescription<Scalar>> links_;
   std::vector<JointDescription<Scalar>> joints_;
 };
@@ -79,19 +95,38 @@ bool isFinite(const RigidBodyInertia<Scalar>& i) {
   return isfinite(i.mass()) && i.com().allFinite() && i.inertiaAboutCom().allFinite();
 }
 
+/// FNV-1a, one 64-bit word at a time: the model's topology fingerprint.
+inline std::uint64_t fingerprintMix(std::uint64_t hash, std::uint64_t word) {
+  for (int k = 0; k < 8; ++k) {
+    hash ^= (word >> (8 * k)) & 0xffu;
+    hash *= 1099511628211ull;
+  }
+  return hash;
+}
+
 }  // namespace detail
 
 template <typename Scalar>
 Model<Scalar> ModelBuilder<Scalar>::build(const BuildOptions& options) const {
-  using std::abs;
-  using std::isfinite;
-  if (links_.empty()) throw ModelError("the model has no links");
+  const Topology topology = checkTopology();
+  checkValues(options);
+  const std::vector<int> order = modelOrder(topology);
+  Model<Scalar> m = fill(topology, order);
+  if (options.require_physical_inertia) checkEveryJointMovesMass(m);
+  return m;
+}
 
-  // Names: non-empty and unique.
-  std::map<std::string, int> link_of_name, joint_of_name;
-  for (int l = 0; l < static_cast<int>(links_.size()); ++l) {
+// Names are non-empty and unique; every joint connects two known, distinct links; every link has at
+// most one parent joint; exactly one root.
+template <typename Scalar>
+typename ModelBuilder<Scalar>::Topology ModelBuilder<Scalar>::checkTopology() const {
+  if (links_.empty()) throw ModelError("the model has no links");
+  const int n_links = static_cast<int>(links_.size());
+  Topology t;
+  std::map<std::string, int> joint_of_name;
+  for (int l = 0; l < n_links; ++l) {
     if (links_[l].name.empty()) throw ModelError("a link has an empty name");
-    if (!link_of_name.emplace(links_[l].name, l).second)
+    if (!t.link_of_name.emplace(links_[l].name, l).second)
       throw ModelError("duplicate link name '" + links_[l].name + "'");
   }
   for (int j = 0; j < static_cast<int>(joints_.size()); ++j) {
@@ -99,41 +134,39 @@ Model<Scalar> ModelBuilder<Scalar>::build(const BuildOptions& options) const {
     if (!joint_of_name.emplace(joints_[j].name, j).second)
       throw ModelError("duplicate joint name '" + joints_[j].name + "'");
   }
-
-  // Topology: every joint connects known links; every link has at most one parent joint.
-  std::vector<int> parent_joint(links_.size(), -1);
-  std::vector<std::vector<int>> child_joints(links_.size());
+  t.parent_joint.assign(links_.size(), -1);
+  t.child_joints.resize(links_.size());
   for (int j = 0; j < static_cast<int>(joints_.size()); ++j) {
     const auto& jd = joints_[j];
-    auto p = link_of_name.find(jd.parent);
-    auto c = link_of_name.find(jd.child);
-    if (p == link_of_name.end())
+    auto p = t.link_of_name.find(jd.parent);
+    auto c = t.link_of_name.find(jd.child);
+    if (p == t.link_of_name.end())
       throw ModelError("joint '" + jd.name + "': parent link '" + jd.parent + "' does not exist");
-    if (c == link_of_name.end())
+    if (c == t.link_of_name.end())
       throw ModelError("joint '" + jd.name + "': child link '" + jd.child + "' does not exist");
     if (p->second == c->second) throw ModelError("joint '" + jd.name + "' connects link '" + jd.parent + "' to itself");
-    if (parent_joint[c->second] >= 0)
-      throw ModelError("link '" + jd.child + "' has two parent joints, '" + joints_[parent_joint[c->second]].name +
+    if (t.parent_joint[c->second] >= 0)
+      throw ModelError("link '" + jd.child + "' has two parent joints, '" + joints_[t.parent_joint[c->second]].name +
                        "' and '" + jd.name + "'");
-    parent_joint[c->second] = j;
-    child_joints[p->second].push_back(j);
+    t.parent_joint[c->second] = j;
+    t.child_joints[p->second].push_back(j);
   }
   std::vector<int> roots;
-  for (int l = 0; l < static_cast<int>(links_.size()); ++l)
-    if (parent_joint[l] < 0) roots.push_back(l);
+  for (int l = 0; l < n_links; ++l)
+    if (t.parent_joint[l] < 0) roots.push_back(l);
   if (roots.empty()) {
     // Every link has a parent: walking up from any link must revisit one; name the joints of that loop.
     std::vector<bool> seen(links_.size(), false);
     int l = 0;
     while (!seen[l]) {
       seen[l] = true;
-      l = link_of_name.at(joints_[parent_joint[l]].parent);
+      l = t.link_of_name.at(joints_[t.parent_joint[l]].parent);
     }
     std::string names;
     const int start = l;
     do {
-      names += (names.empty() ? "'" : ", '") + joints_[parent_joint[l]].name + "'";
-      l = link_of_name.at(joints_[parent_joint[l]].parent);
+      names += (names.empty() ? "'" : ", '") + joints_[t.parent_joint[l]].name + "'";
+      l = t.link_of_name.at(joints_[t.parent_joint[l]].parent);
     } while (l != start);
     throw ModelError("the joints form a cycle (" + names + "): no link is without a parent");
   }
@@ -143,8 +176,15 @@ Model<Scalar> ModelBuilder<Scalar>::build(const BuildOptions& options) const {
     throw ModelError("the model has " + std::to_string(roots.size()) + " root links (" + names +
                      "); exactly one link may lack a parent joint");
   }
+  t.root = roots[0];
+  return t;
+}
 
-  // Values: finite, unit-able axes, proper rotations, inertias.
+// Numbers are finite; origins are proper rotations; movable axes are not zero; inertias physical
+// unless the options say otherwise.
+template <typename Scalar>
+void ModelBuilder<Scalar>::checkValues(const BuildOptions& options) const {
+  using std::isfinite;
   for (const auto& jd : joints_) {
     if (!detail::isFinite(jd.origin)) throw ModelError("joint '" + jd.name + "': origin is not finite");
     const Matrix3<Scalar> rtr = jd.origin.rotation().transpose() * jd.origin.rotation();
@@ -166,50 +206,68 @@ Model<Scalar> ModelBuilder<Scalar>::build(const BuildOptions& options) const {
                          "); BuildOptions::require_physical_inertia = false accepts it");
     }
   }
+}
 
-  // Model order: depth-first pre-order from the root, children in the order their joints were added.
-  Model<Scalar> m;
-  std::vector<int> new_link_of_old(links_.size(), -1);
-  std::vector<int> order;  // old link indices in model order
-  std::function<void(int)> visit = [&](int l) {
-    new_link_of_old[l] = static_cast<int>(order.size());
+// Depth-first pre-order from the root, children in the order their joints were added, with an
+// explicit stack (a recursive walk overflows the call stack on deep chains). Links the walk does not
+// reach hang below a cycle.
+template <typename Scalar>
+std::vector<int> ModelBuilder<Scalar>::modelOrder(const Topology& t) const {
+  const int n_links = static_cast<int>(links_.size());
+  std::vector<int> order;
+  order.reserve(links_.size());
+  std::vector<bool> reached(links_.size(), false);
+  std::vector<int> stack{t.root};
+  while (!stack.empty()) {
+    const int l = stack.back();
+    stack.pop_back();
+    reached[l] = true;
     order.push_back(l);
-    for (int j : child_joints[l]) visit(link_of_name.at(joints_[j].child));
-  };
-  visit(roots[0]);
-  if (order.size() != links_.size()) {
-    for (int l = 0; l < static_cast<int>(links_.size()); ++l)
-      if (new_link_of_old[l] < 0)
-        throw ModelError("link '" + links_[l].name + "' is not connected to the root link '" + links_[roots[0]].name +
+    const auto& children = t.child_joints[l];
+    for (auto it = children.rbegin(); it != children.rend(); ++it) stack.push_back(t.link_of_name.at(joints_[*it].child));
+  }
+  if (static_cast<int>(order.size()) != n_links) {
+    for (int l = 0; l < n_links; ++l)
+      if (!reached[l])
+        throw ModelError("link '" + links_[l].name + "' is not connected to the root link '" + links_[t.root].name +
                          "' (the joints above it form a cycle)");
   }
+  return order;
+}
 
+// The model's arrays in model order: links, joints, bodies (one per movable joint), the merged body
+// inertias and the topology fingerprint.
+template <typename Scalar>
+Model<Scalar> ModelBuilder<Scalar>::fill(const Topology& t, const std::vector<int>& order) const {
+  Model<Scalar> m;
   const int n_links = static_cast<int>(order.size());
+  std::vector<int> new_link_of_old(links_.size(), -1);
+  for (int nl = 0; nl < n_links; ++nl) new_link_of_old[order[nl]] = nl;
   m.link_body_.assign(n_links, kRootBody);
-  m.link_parent_.assign(n_links, -1);
-  m.link_parent_joint_.assign(n_links, -1);
+  m.link_parent_.assign(n_links, LinkIndex());
+  m.link_parent_joint_.assign(n_links, JointIndex());
   m.child_count_.assign(n_links, 0);
   m.link_placement_.assign(n_links, Transform<Scalar>());
   for (int nl = 0; nl < n_links; ++nl) {
     const int l = order[nl];
     m.links_.push_back(links_[l]);
-    m.link_index_[links_[l].name] = nl;
-    if (parent_joint[l] < 0) continue;  // the root
-    JointDescription<Scalar> jd = joints_[parent_joint[l]];
+    m.link_index_[links_[l].name] = LinkIndex(nl);
+    if (t.parent_joint[l] < 0) continue;  // the root
+    JointDescription<Scalar> jd = joints_[t.parent_joint[l]];
     if (isMovable(jd.type)) jd.axis.normalize();
-    const int nj = static_cast<int>(m.joints_.size());
+    const JointIndex nj(static_cast<int>(m.joints_.size()));
     m.joint_index_[jd.name] = nj;
     m.link_parent_joint_[nl] = nj;
-    const int parent_link = new_link_of_old[link_of_name.at(jd.parent)];
+    const LinkIndex parent_link(new_link_of_old[t.link_of_name.at(jd.parent)]);
     m.link_parent_[nl] = parent_link;
     ++m.child_count_[parent_link];
-    const int parent_body = m.link_body_[parent_link];
+    const BodyIndex parent_body = m.link_body_[parent_link];
     const Transform<Scalar> placement_in_parent_body = m.link_placement_[parent_link] * jd.origin;
     if (isMovable(jd.type)) {
-      const int body = m.dof();
+      const BodyIndex body(m.dof());
       m.parent_.push_back(parent_body);
       m.body_joint_.push_back(nj);
-      m.body_link_.push_back(nl);
+      m.body_link_.push_back(LinkIndex(nl));
       m.joint_type_.push_back(jd.type);
       m.joint_axis_.push_back(jd.axis);
       m.motion_subspace_.push_back(jointMotionSubspace(jd.type, jd.axis));
@@ -221,30 +279,46 @@ Model<Scalar> ModelBuilder<Scalar>::build(const BuildOptions& options) const {
     } else {
       m.link_body_[nl] = parent_body;
       m.link_placement_[nl] = placement_in_parent_body;
-      m.joint_body_.push_back(parent_body);
+      m.joint_body_.push_back(BodyIndex());
     }
     m.joints_.push_back(jd);
   }
-  for (int nl = 0; nl < n_links; ++nl) {
-    const int b = m.link_body_[nl];
+  for (LinkIndex nl(0); nl < n_links; ++nl) {
+    const BodyIndex b = m.link_body_[nl];
     if (b != kRootBody) m.body_inertia_[b] += m.links_[nl].inertia.transformed(m.link_placement_[nl]);
   }
   for (const auto& inertia : m.body_inertia_) m.body_inertia_matrix_.push_back(inertia.matrix());
-
-  // A joint that moves no mass makes the mass matrix singular (D = 0 in the articulated sweep).
-  if (options.require_physical_inertia) {
-    std::vector<Scalar> subtree_mass(m.dof(), Scalar(0));
-    for (int b = m.dof() - 1; b >= 0; --b) {
-      subtree_mass[b] += m.body_inertia_[b].mass();
-      if (m.parent_[b] != kRootBody) subtree_mass[m.parent_[b]] += subtree_mass[b];
-    }
-    for (int b = 0; b < m.dof(); ++b)
-      if (!(subtree_mass[b] > Scalar(0)) && !(m.rotor_inertia_[b] > Scalar(0)))
-        throw ModelError("joint '" + m.jointName(b) +
-                         "' moves no mass (everything below it is massless and it has no rotor inertia), "
-                         "so the mass matrix would be singular");
+  // Subtrees: in pre-order the links below l are [l, end(l)).
+  m.link_subtree_end_.resize(n_links);
+  for (int nl = 0; nl < n_links; ++nl) m.link_subtree_end_[nl] = LinkIndex(nl + 1);
+  for (int nl = n_links - 1; nl > 0; --nl) {
+    LinkIndex& end = m.link_subtree_end_[m.link_parent_[nl]];
+    if (m.link_subtree_end_[nl] > end) end = m.link_subtree_end_[nl];
   }
+  std::uint64_t hash = 14695981039346656037ull;
+  hash = detail::fingerprintMix(hash, static_cast<std::uint64_t>(n_links));
+  hash = detail::fingerprintMix(hash, static_cast<std::uint64_t>(m.dof()));
+  for (int b = 0; b < m.dof(); ++b) {
+    hash = detail::fingerprintMix(hash, static_cast<std::uint64_t>(m.parent_[b].value() + 1));
+    hash = detail::fingerprintMix(hash, static_cast<std::uint64_t>(m.joint_type_[b]));
+  }
+  m.fingerprint_ = hash;
   return m;
+}
+
+// A joint that moves no mass makes the mass matrix singular (D = 0 in the articulated sweep).
+template <typename Scalar>
+void ModelBuilder<Scalar>::checkEveryJointMovesMass(const Model<Scalar>& m) {
+  std::vector<Scalar> subtree_mass(m.dof(), Scalar(0));
+  for (BodyIndex b(m.dof() - 1); b >= 0; --b) {
+    subtree_mass[b] += m.body_inertia_[b].mass();
+    if (m.parent_[b] != kRootBody) subtree_mass[m.parent_[b]] += subtree_mass[b];
+  }
+  for (BodyIndex b(0); b < m.dof(); ++b)
+    if (!(subtree_mass[b] > Scalar(0)) && !(m.rotor_inertia_[b] > Scalar(0)))
+      throw ModelError("joint '" + m.joint(m.jointOfBody(b)).name +
+                       "' moves no mass (everything below it is massless and it has no rotor inertia), "
+                       "so the mass matrix would be singular");
 }
 
 }  // namespace vereshchagin

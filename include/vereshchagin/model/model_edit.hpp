@@ -1,6 +1,7 @@
 #pragma once
 // New models made from an existing one: the chain between two links, the subtree below a link, or the
-// same model with other rotor inertias. The source model is never modified.
+// same model with other rotor inertias. The source model is never modified; every function is linear
+// in the number of links.
 
 #include "vereshchagin/model/model_builder.hpp"
 
@@ -8,14 +9,15 @@ namespace vereshchagin {
 
 namespace detail {
 
+/// The model of the kept links (a connected set containing its own root) and the joints between them.
 template <typename Scalar>
 Model<Scalar> buildFromLinks(const Model<Scalar>& model, const std::vector<bool>& keep_link, const BuildOptions& options) {
   ModelBuilder<Scalar> builder;
-  for (int l = 0; l < model.linkCount(); ++l)
+  for (LinkIndex l(0); l < model.linkCount(); ++l)
     if (keep_link[l]) builder.addLink(model.linkDescriptions()[l]);
-  for (int l = 0; l < model.linkCount(); ++l)
-    if (keep_link[l] && model.parentLink(l) >= 0 && keep_link[model.parentLink(l)])
-      builder.addJoint(model.joint(model.parentJointOfLink(l)));
+  for (LinkIndex l(0); l < model.linkCount(); ++l)
+    if (keep_link[l] && model.parentLink(l).isValid() && keep_link[model.parentLink(l)])
+      builder.addJoint(model.joint(model.jointOfLink(l)));
   return builder.build(options);
 }
 
@@ -26,12 +28,12 @@ Model<Scalar> buildFromLinks(const Model<Scalar>& model, const std::vector<bool>
 template <typename Scalar>
 Model<Scalar> extractChain(const Model<Scalar>& model, const std::string& root, const std::string& tip,
                            const BuildOptions& options = BuildOptions()) {
-  const int r = model.linkIndex(root), t = model.linkIndex(tip);
+  const LinkIndex r = model.linkIndex(root), t = model.linkIndex(tip);
   if (!model.isAncestorLink(r, t))
     throw ModelError("no chain from link '" + root + "' to link '" + tip + "': '" + root +
                      "' is not an ancestor of '" + tip + "'");
   std::vector<bool> keep(model.linkCount(), false);
-  for (int l = t; l != r; l = model.parentLink(l)) keep[l] = true;
+  for (LinkIndex l = t; l != r; l = model.parentLink(l)) keep[l] = true;
   keep[r] = true;
   return detail::buildFromLinks(model, keep, options);
 }
@@ -40,22 +42,23 @@ Model<Scalar> extractChain(const Model<Scalar>& model, const std::string& root, 
 template <typename Scalar>
 Model<Scalar> extractSubtree(const Model<Scalar>& model, const std::string& root,
                              const BuildOptions& options = BuildOptions()) {
-  const int r = model.linkIndex(root);
+  const LinkIndex r = model.linkIndex(root);
   std::vector<bool> keep(model.linkCount(), false);
-  for (int l = 0; l < model.linkCount(); ++l) keep[l] = model.isAncestorLink(r, l);
+  for (LinkIndex l = r; l < model.subtreeLinkEnd(r); ++l) keep[l] = true;  // model order is depth-first
   return detail::buildFromLinks(model, keep, options);
 }
 
-/// The same model with rotor inertia d[i] on movable joint i (model order).
+/// The same model with rotor inertia d[b] on the joint of body b (body order, the order of q).
 template <typename Scalar, typename Vector>
 Model<Scalar> withRotorInertias(const Model<Scalar>& model, const Vector& d, const BuildOptions& options = BuildOptions()) {
   if (static_cast<int>(d.size()) != model.dof())
     throw ModelError("rotor inertias: expected " + std::to_string(model.dof()) + " values, got " +
                      std::to_string(d.size()));
+  std::vector<JointDescription<Scalar>> joints = model.jointDescriptions();
+  for (BodyIndex b(0); b < model.dof(); ++b) joints[model.jointOfBody(b)].rotor_inertia = Scalar(d[b]);
   ModelBuilder<Scalar> builder;
   for (const auto& l : model.linkDescriptions()) builder.addLink(l);
-  for (const auto& j : model.jointDescriptions()) builder.addJoint(j);
-  for (int b = 0; b < model.dof(); ++b) builder.setRotorInertia(model.jointName(b), Scalar(d[b]));
+  for (const auto& j : joints) builder.addJoint(j);
   return builder.build(options);
 }
 

@@ -7,44 +7,53 @@
 //
 // LDLᵀ without pivoting is not rank revealing: a small scaled pivot D̃_j = D_j / S_j² means a small
 // eigenvalue, but a small eigenvalue need not produce a small pivot, so near-singular tasks can be
-// reported full rank (false negatives; never false positives). Lost directions are F⁻ᵀ e_j for the
+// reported full rank (false negatives; never false positives). Lost combinations are F⁻ᵀ e_j for the
 // lost pivots, orthonormalised; they are exact null vectors when those pivots are exactly zero.
 
 #include <cmath>
 #include <limits>
 
-#include "vereshchagin/policy/coupling_common.hpp"
+#include "vereshchagin/policy/coupling_policy_base.hpp"
 
 namespace vereshchagin {
 
-template <typename ScalarT>
-class LdltRankOne : public detail::CouplingCommon<ScalarT> {
+template <typename ScalarT, int MaxRowsT = Eigen::Dynamic>
+class LdltRankOne : public CouplingPolicyBase<LdltRankOne<ScalarT, MaxRowsT>, ScalarT, MaxRowsT> {
+  using Base = CouplingPolicyBase<LdltRankOne<ScalarT, MaxRowsT>, ScalarT, MaxRowsT>;
+  friend Base;
+
  public:
-  using Scalar = ScalarT;
+  using typename Base::Matrix;
+  using typename Base::Scalar;
+  using typename Base::TermVector;
+  using typename Base::Vector;
+  static constexpr bool kKeepsDenseL = false;
 
   void resize(int m) {
-    this->resizeCommon(m);
+    this->resizeBase(m);
     lower_.setIdentity(m, m);
     scaled_lower_.setZero(m, m);
     pivots_.setZero(m);
     scaled_pivots_.setZero(m);
     z_.setZero(m);
   }
-  void reset() {
-    this->resetCommon();
+  void setZero() {
+    this->setZeroBase();
     lower_.setIdentity();
     pivots_.setZero();
   }
-  void addRankOne(const VectorX<Scalar>& w, const Scalar& d, int begin, int count) {
-    this->addToDiagonal(w, d, begin, count);
+  /// L += σ w wᵀ on the rows [begin, begin + w.size()).
+  void rankUpdate(const TermVector& w, const Scalar& sigma, int begin) {
+    this->addToDiagonal(w, sigma, begin);
+    const int count = static_cast<int>(w.size());
     const int end = begin + count;
-    z_.segment(begin, count) = w.segment(begin, count);
+    z_.segment(begin, count) = w;
     // A pivot entry at rounding level of the update is treated as zero when its column holds nothing
     // yet; otherwise 1/p would fill the column with noise.
     // (Compared squared: |p| ≤ tiny ⇔ p² ≤ tiny², without a square root per joint.)
     const Scalar tiny_factor = Scalar(count) * std::numeric_limits<Scalar>::epsilon();
     const Scalar tiny_squared = tiny_factor * tiny_factor * z_.segment(begin, count).squaredNorm();
-    Scalar alpha = Scalar(1) / d;
+    Scalar alpha = sigma;
     for (int j = begin; j < end && alpha > Scalar(0); ++j) {
       const Scalar p = z_[j];
       const Scalar dj = pivots_[j];
@@ -60,7 +69,8 @@ class LdltRankOne : public detail::CouplingCommon<ScalarT> {
       }
     }
   }
-  void finish() {
+  /// Scaled pivots: rank, status and the lost combinations (the factor itself is already complete).
+  void compute() {
     const int m = this->m_;
     this->computeScaling();
     for (int j = 0; j < m; ++j) scaled_pivots_[j] = pivots_[j] / (this->scale_[j] * this->scale_[j]);
@@ -76,37 +86,28 @@ class LdltRankOne : public detail::CouplingCommon<ScalarT> {
       x[j] = Scalar(1);
       lower_.template triangularView<Eigen::UnitLower>().transpose().solveInPlace(x);
     }
-    this->orthonormalizeLost(k);
-  }
-  void solve(const VectorX<Scalar>& r, VectorX<Scalar>& nu) {
-    if (this->thresholds_.damped) {
-      reconstruct(this->dense_);
-      this->dampedSolve(r, nu);
-      return;
-    }
-    if (this->rank_ == this->m_) {
-      nu = r;
-      lower_.template triangularView<Eigen::UnitLower>().solveInPlace(nu);
-      nu.array() /= pivots_.array();
-      lower_.template triangularView<Eigen::UnitLower>().transpose().solveInPlace(nu);
-      return;
-    }
-    reconstruct(this->dense_);
-    this->projectedSolve(r, nu);
+    this->finishLost(k);
   }
   /// The pivots D (unscaled) and D̃ = D / S² (what rank is decided on).
-  const VectorX<Scalar>& pivots() const { return pivots_; }
-  const VectorX<Scalar>& scaledPivots() const { return scaled_pivots_; }
-  const MatrixX<Scalar>& unitLower() const { return lower_; }
-  void reconstruct(MatrixX<Scalar>& l) const {
+  const Vector& pivots() const { return pivots_; }
+  const Vector& scaledPivots() const { return scaled_pivots_; }
+  const Matrix& unitLower() const { return lower_; }
+
+ private:
+  void solveFullRank(const Vector& r, Vector& nu) {
+    nu = r;
+    lower_.template triangularView<Eigen::UnitLower>().solveInPlace(nu);
+    nu.array() /= pivots_.array();
+    lower_.template triangularView<Eigen::UnitLower>().transpose().solveInPlace(nu);
+  }
+  void reconstruct(Matrix& l) const {
     scaled_lower_ = lower_ * pivots_.asDiagonal();
     l.noalias() = scaled_lower_ * lower_.transpose();
   }
 
- private:
-  MatrixX<Scalar> lower_;
-  mutable MatrixX<Scalar> scaled_lower_;  // scratch of reconstruct()
-  VectorX<Scalar> pivots_, scaled_pivots_, z_;
+  Matrix lower_;
+  mutable Matrix scaled_lower_;  // scratch of reconstruct()
+  Vector pivots_, scaled_pivots_, z_;
 };
 
 }  // namespace vereshchagin

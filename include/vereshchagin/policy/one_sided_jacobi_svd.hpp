@@ -14,9 +14,12 @@
 
 namespace vereshchagin::detail {
 
-template <typename Scalar>
+template <typename Scalar, int MaxRows = Eigen::Dynamic>
 class OneSidedJacobiSvd {
  public:
+  using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1, 0, MaxRows, 1>;
+  using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, 0, MaxRows, MaxRows>;
+
   void resize(int m) {
     columns_.setZero(m, m);
     v_.setIdentity(m, m);
@@ -27,7 +30,8 @@ class OneSidedJacobiSvd {
   /// Decomposes `a` (m × m, finite). Returns the number of sweeps it took (kMaxSweeps + 1 if the
   /// pairs were still not all orthogonal then; the result is still a valid, slightly less accurate
   /// decomposition, since every step is an exact rotation).
-  int compute(const MatrixX<Scalar>& a) {
+  template <typename Derived>
+  int compute(const Eigen::MatrixBase<Derived>& a) {
     using std::abs;
     using std::sqrt;
     const int m = static_cast<int>(a.cols());
@@ -70,14 +74,14 @@ class OneSidedJacobiSvd {
   }
 
   /// σ, descending.
-  const VectorX<Scalar>& singularValues() const { return sigma_; }
+  const Vector& singularValues() const { return sigma_; }
   /// V (orthogonal; column j belongs to σ_j).
-  const MatrixX<Scalar>& matrixV() const { return v_; }
+  const Matrix& matrixV() const { return v_; }
 
   static constexpr int kMaxSweeps = 60;
 
  private:
-  static void rotate(MatrixX<Scalar>& x, int p, int q, const Scalar& c, const Scalar& s) {
+  static void rotate(Matrix& x, int p, int q, const Scalar& c, const Scalar& s) {
     Scalar* xp = x.col(p).data();
     Scalar* xq = x.col(q).data();
     for (Eigen::Index i = 0; i < x.rows(); ++i) {
@@ -87,8 +91,8 @@ class OneSidedJacobiSvd {
     }
   }
 
-  MatrixX<Scalar> columns_, v_;
-  VectorX<Scalar> sigma_, norms_;
+  Matrix columns_, v_;
+  Vector sigma_, norms_;
 };
 
 }  // namespace vereshchagin::detail

@@ -2,39 +2,49 @@
 // Rrqr: L is accumulated densely (m²/2 per joint), unit-scaled at the base and factored by column-
 // pivoted Householder QR, which reveals the rank in practice (|r_kk| decay tracks the eigenvalues of
 // the symmetric L̃). For symmetric L̃ the trailing columns of Q span its null space. Full-rank tasks are
-// solved through the QR; singular ones by the projected solve of coupling_common.hpp (Eigen's
+// solved through the QR; singular ones by the projected solve of the base (Eigen's
 // ColPivHouseholderQR::solve would ignore the threshold and enforce lost directions).
 
 #include <Eigen/QR>
 
-#include "vereshchagin/policy/coupling_common.hpp"
+#include "vereshchagin/policy/coupling_policy_base.hpp"
 
 namespace vereshchagin {
 
-template <typename ScalarT>
-class Rrqr : public detail::CouplingCommon<ScalarT> {
+template <typename ScalarT, int MaxRowsT = Eigen::Dynamic>
+class Rrqr : public CouplingPolicyBase<Rrqr<ScalarT, MaxRowsT>, ScalarT, MaxRowsT> {
+  using Base = CouplingPolicyBase<Rrqr<ScalarT, MaxRowsT>, ScalarT, MaxRowsT>;
+  friend Base;
+
  public:
-  using Scalar = ScalarT;
+  using typename Base::Matrix;
+  using typename Base::Scalar;
+  using typename Base::TermVector;
+  using typename Base::Vector;
+  /// dense_ is L itself (the projected and damped solves need not reconstruct it).
+  static constexpr bool kKeepsDenseL = true;
 
   void resize(int m) {
-    this->resizeCommon(m);
+    this->resizeBase(m);
     scaled_.setZero(m, m);
     q_.setZero(m, m);
-    qr_ = Eigen::ColPivHouseholderQR<MatrixX<Scalar>>(m, m);
+    qr_ = Eigen::ColPivHouseholderQR<Matrix>(m, m);
     pivots_.setZero(m);
     workspace_.setZero(m);
     tmp_.setZero(m);
   }
-  void reset() {
-    this->resetCommon();
+  void setZero() {
+    this->setZeroBase();
     this->dense_.setZero();
   }
-  void addRankOne(const VectorX<Scalar>& w, const Scalar& d, int begin, int count) {
-    this->addToDiagonal(w, d, begin, count);
-    const auto ws = w.segment(begin, count);
-    this->dense_.block(begin, begin, count, count).noalias() += (ws / d) * ws.transpose();
+  /// L += σ w wᵀ on the rows [begin, begin + w.size()).
+  void rankUpdate(const TermVector& w, const Scalar& sigma, int begin) {
+    this->addToDiagonal(w, sigma, begin);
+    const Eigen::Index count = w.size();
+    this->dense_.block(begin, begin, count, count).noalias() += (sigma * w) * w.transpose();
   }
-  void finish() {
+  /// Pivoted QR of L̃: rank, status and the lost combinations.
+  void compute() {
     const int m = this->m_;
     this->computeScaling();
     scaled_ = this->scale_.cwiseInverse().asDiagonal() * this->dense_ * this->scale_.cwiseInverse().asDiagonal();
@@ -46,32 +56,26 @@ class Rrqr : public detail::CouplingCommon<ScalarT> {
     qr_.householderQ().evalTo(q_, workspace_);
     for (int a = 0; a < k; ++a)
       this->null_.col(a) = this->scale_.cwiseInverse().cwiseProduct(q_.col(this->rank_ + a));
-    this->orthonormalizeLost(k);
-  }
-  void solve(const VectorX<Scalar>& r, VectorX<Scalar>& nu) {
-    if (this->thresholds_.damped) {
-      this->dampedSolve(r, nu);
-      return;
-    }
-    if (this->rank_ == this->m_) {  // L̃ = Q R Pᵀ: ν = S⁻¹ P R⁻¹ Qᵀ S⁻¹ r (by hand: QR::solve allocates)
-      tmp_ = r.cwiseQuotient(this->scale_);
-      workspace_.noalias() = q_.transpose() * tmp_;
-      qr_.matrixQR().template triangularView<Eigen::Upper>().solveInPlace(workspace_);
-      nu.noalias() = qr_.colsPermutation() * workspace_;
-      nu.array() /= this->scale_.array();
-      return;
-    }
-    this->projectedSolve(r, nu);
+    this->finishLost(k);
   }
   /// |r_kk| of the pivoted QR of the unit-scaled L (pivot order): rank-revealing estimates, not
   /// eigenvalues.
-  const VectorX<Scalar>& pivotMagnitudes() const { return pivots_; }
-  void reconstruct(MatrixX<Scalar>& l) const { l = this->dense_; }
+  const Vector& pivotMagnitudes() const { return pivots_; }
 
  private:
-  MatrixX<Scalar> scaled_, q_;
-  Eigen::ColPivHouseholderQR<MatrixX<Scalar>> qr_;
-  VectorX<Scalar> pivots_, workspace_, tmp_;
+  // L̃ = Q R Pᵀ: ν = S⁻¹ P R⁻¹ Qᵀ S⁻¹ r (by hand: QR::solve allocates).
+  void solveFullRank(const Vector& r, Vector& nu) {
+    tmp_ = r.cwiseQuotient(this->scale_);
+    workspace_.noalias() = q_.transpose() * tmp_;
+    qr_.matrixQR().template triangularView<Eigen::Upper>().solveInPlace(workspace_);
+    nu.noalias() = qr_.colsPermutation() * workspace_;
+    nu.array() /= this->scale_.array();
+  }
+  void reconstruct(Matrix& l) const { l = this->dense_; }
+
+  Matrix scaled_, q_;
+  Eigen::ColPivHouseholderQR<Matrix> qr_;
+  Vector pivots_, workspace_, tmp_;
 };
 
 }  // namespace vereshchagin

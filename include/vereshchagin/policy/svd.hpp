@@ -1,27 +1,32 @@
 #pragma once
-// Svd: the accurate policy. It never forms L: each joint's term is appended as a row w/√D to an upper-
-// triangular square-root factor R (RᵀR = L) with Givens rotations, and at the base the SVD of the
-// unit-scaled R̃ = R S⁻¹ gives σ̃ = √λ̃ with full relative accuracy, down to λ̃/λ̃_max ≈ 1e-30 where an
-// SVD of L itself fails below ≈ 1e-16. Rank, lost directions and the minimum-norm solve come from it.
-// The SVD is our one-sided Jacobi (one_sided_jacobi_svd.hpp): a full decomposition on every call, at
-// about half the cost of Eigen's two-sided JacobiSVD on the same 6 × 6 factor.
+// Svd: the accurate policy. It never forms L: each joint's term is appended as a row √σ wᵀ to an
+// upper-triangular square-root factor R (RᵀR = L) with Givens rotations, and at the base the SVD of
+// the unit-scaled R̃ = R S⁻¹ gives σ̃ = √λ̃ with full relative accuracy, down to λ̃/λ̃_max ≈ 1e-30 where
+// an SVD of L itself fails below ≈ 1e-16. Rank, lost combinations and the minimum-norm solve come from
+// it. The SVD is our one-sided Jacobi (one_sided_jacobi_svd.hpp): a full decomposition on every call,
+// at about half the cost of Eigen's two-sided JacobiSVD on the same 6 × 6 factor.
 
 #include <cmath>
 
-#include "vereshchagin/policy/coupling_common.hpp"
+#include "vereshchagin/policy/coupling_policy_base.hpp"
 #include "vereshchagin/policy/one_sided_jacobi_svd.hpp"
 
 namespace vereshchagin {
 
-template <typename ScalarT>
-class Svd : public detail::CouplingCommon<ScalarT> {
-  using Base = detail::CouplingCommon<ScalarT>;
+template <typename ScalarT, int MaxRowsT = Eigen::Dynamic>
+class Svd : public CouplingPolicyBase<Svd<ScalarT, MaxRowsT>, ScalarT, MaxRowsT> {
+  using Base = CouplingPolicyBase<Svd<ScalarT, MaxRowsT>, ScalarT, MaxRowsT>;
+  friend Base;
 
  public:
-  using Scalar = ScalarT;
+  using typename Base::Matrix;
+  using typename Base::Scalar;
+  using typename Base::TermVector;
+  using typename Base::Vector;
+  static constexpr bool kKeepsDenseL = false;
 
   void resize(int m) {
-    this->resizeCommon(m);
+    this->resizeBase(m);
     factor_.setZero(m, m);
     scaled_.setZero(m, m);
     row_.setZero(m);
@@ -30,15 +35,17 @@ class Svd : public detail::CouplingCommon<ScalarT> {
     tmp_.setZero(m);
     scaled_rhs_.setZero(m);
   }
-  void reset() {
-    this->resetCommon();
+  void setZero() {
+    this->setZeroBase();
     factor_.setZero();
   }
-  void addRankOne(const VectorX<Scalar>& w, const Scalar& d, int begin, int count) {
+  /// L += σ w wᵀ on the rows [begin, begin + w.size()).
+  void rankUpdate(const TermVector& w, const Scalar& sigma, int begin) {
     using std::sqrt;
-    this->addToDiagonal(w, d, begin, count);
+    this->addToDiagonal(w, sigma, begin);
+    const int count = static_cast<int>(w.size());
     const int end = begin + count;
-    row_.segment(begin, count) = w.segment(begin, count) / sqrt(d);
+    row_.segment(begin, count) = w * sqrt(sigma);
     for (int j = begin; j < end; ++j) {
       const Scalar z = row_[j];
       if (z == Scalar(0)) continue;
@@ -53,7 +60,8 @@ class Svd : public detail::CouplingCommon<ScalarT> {
       }
     }
   }
-  void finish() {
+  /// SVD of R S⁻¹: rank, status and the lost combinations.
+  void compute() {
     const int m = this->m_;
     this->computeScaling();
     scaled_ = factor_ * this->scale_.cwiseInverse().asDiagonal();
@@ -63,35 +71,30 @@ class Svd : public detail::CouplingCommon<ScalarT> {
     const int k = m - this->rank_;
     for (int a = 0; a < k; ++a)
       this->null_.col(a) = this->scale_.cwiseInverse().cwiseProduct(svd_.matrixV().col(this->rank_ + a));
-    this->orthonormalizeLost(k);
-  }
-  void solve(const VectorX<Scalar>& r, VectorX<Scalar>& nu) {
-    if (this->thresholds_.damped) {
-      reconstruct(this->dense_);
-      this->dampedSolve(r, nu);
-      return;
-    }
-    if (this->rank_ == this->m_) {  // L⁻¹ r = S⁻¹ Ṽ Σ̃⁻² Ṽᵀ S⁻¹ r
-      scaled_rhs_ = r.cwiseQuotient(this->scale_);
-      tmp_.noalias() = svd_.matrixV().transpose() * scaled_rhs_;
-      tmp_.array() /= lambda_.array();
-      nu.noalias() = svd_.matrixV() * tmp_;
-      nu.array() /= this->scale_.array();
-      return;
-    }
-    reconstruct(this->dense_);
-    this->projectedSolve(r, nu);
+    this->finishLost(k);
   }
   /// Eigenvalues λ̃ of the unit-scaled L, descending (the squares of the singular values of R̃).
-  const VectorX<Scalar>& scaledEigenvalues() const { return lambda_; }
+  const Vector& scaledEigenvalues() const {
+    this->assertComputed("scaledEigenvalues");
+    return lambda_;
+  }
   /// The square-root factor R (upper triangular, RᵀR = L).
-  const MatrixX<Scalar>& squareRootFactor() const { return factor_; }
-  void reconstruct(MatrixX<Scalar>& l) const { l.noalias() = factor_.transpose() * factor_; }
+  const Matrix& squareRootFactor() const { return factor_; }
 
  private:
-  MatrixX<Scalar> factor_, scaled_;
-  VectorX<Scalar> row_, lambda_, tmp_, scaled_rhs_;
-  detail::OneSidedJacobiSvd<Scalar> svd_;
+  // L⁻¹ r = S⁻¹ Ṽ Σ̃⁻² Ṽᵀ S⁻¹ r.
+  void solveFullRank(const Vector& r, Vector& nu) {
+    scaled_rhs_ = r.cwiseQuotient(this->scale_);
+    tmp_.noalias() = svd_.matrixV().transpose() * scaled_rhs_;
+    tmp_.array() /= lambda_.array();
+    nu.noalias() = svd_.matrixV() * tmp_;
+    nu.array() /= this->scale_.array();
+  }
+  void reconstruct(Matrix& l) const { l.noalias() = factor_.transpose() * factor_; }
+
+  Matrix factor_, scaled_;
+  Vector row_, lambda_, tmp_, scaled_rhs_;
+  detail::OneSidedJacobiSvd<Scalar, MaxRowsT> svd_;
 };
 
 }  // namespace vereshchagin

@@ -3,7 +3,8 @@
 
 #include <vector>
 
-#include "vereshchagin/model/frame.hpp"
+#include "vereshchagin/model/index.hpp"
+#include "vereshchagin/model/reference_frame.hpp"
 #include "vereshchagin/spatial/types.hpp"
 
 namespace vereshchagin {
@@ -14,8 +15,8 @@ namespace vereshchagin {
 /// constraint forces [f; n]; the wrench the constraint exerts on the link is −directions · ν.
 template <typename Scalar>
 struct AccelerationConstraint {
-  int link = 0;
-  Frame frame = Frame::Base;
+  LinkIndex link;
+  ReferenceFrame frame = ReferenceFrame::Base;
   AccelerationKind kind = AccelerationKind::Spatial;
   Matrix6X<Scalar> directions;           ///< 6 × m_k, [linear; angular] rows
   VectorX<Scalar> acceleration_energy;   ///< b, m_k entries

@@ -3,7 +3,7 @@
 // given q, q̇, feed-forward τ, gravity, external wrenches and acceleration constraints Aᵀ a = b on any
 // links, it returns q̈, the minimum-norm constraint forces ν, the torques that realise q̈, the constraint
 // wrenches and every link's acceleration. How the m×m coupling matrix L is factored is the compile-time
-// Policy (Svd, LdltRankOne, Rrqr). See docs/solver.md for the algorithm and its conventions.
+// Policy (Svd, LdltRankOne, Rrqr, or your own: policy/policy_contract.hpp). See docs/solver.md.
 //
 // Sweeps (body coordinates; a_0 = −g is the fictitious base acceleration that realises gravity):
 //   outward  X_i(q), v_i, c_i = v_i × S_i q̇_i, I^A_i = I_i, p^A_i = v_i ×* I_i v_i − f_ext_i
@@ -13,8 +13,9 @@
 //            acceleration energy e_i + A^aᵀ c_i + w_i u_i / D_i
 //   base     L ν = A_0ᵀ a_0 + e_0 − b'   (b' = b plus the gravity and classical corrections)
 //   outward  q̈_i = (u_i − U_iᵀ a'_i − w_iᵀ ν) / D_i with a'_i = X a_λ + c_i, a_i = a'_i + S_i q̈_i.
-// Constraint columns are ordered by body internally, so every subtree owns a contiguous column range
-// and a joint touches only the constraints below it.
+// The articulated-body parts are ABA's own steps (algorithms/aba.hpp). Constraint columns are ordered
+// by body internally, so every subtree owns a contiguous column range and a joint touches only the
+// constraints below it.
 
 #include <algorithm>
 #include <vector>
@@ -27,320 +28,375 @@
 
 namespace vereshchagin {
 
-enum class SolveStatus {
-  Success,       ///< solved (a singular task is still solved: see status() of the policy)
-  InvalidInput,  ///< wrong sizes, unknown links, non-finite numbers: nothing was computed
-};
-
 template <typename ScalarT, typename Policy>
 class HybridDynamics {
-  static_assert(detail::IsCouplingPolicy<Policy>::value,
-                "HybridDynamics: the Policy does not meet the coupling-policy contract "
-                "(see vereshchagin/policy/policy_contract.hpp: resize, reset, addRankOne, finish, solve, "
-                "rank, status, lostDirections, reconstruct).");
+  static_assert(detail::checkCouplingPolicy<Policy>(), "HybridDynamics: the Policy does not meet the contract");
   static_assert(std::is_same<typename Policy::Scalar, ScalarT>::value,
                 "HybridDynamics: the Policy's Scalar must be the solver's Scalar, e.g. "
                 "HybridDynamics<double, Svd<double>>.");
 
  public:
   using Scalar = ScalarT;
+  using ConstraintVector = typename Policy::Vector;
 
   /// Allocates everything for `model` (copied: the solver never refers to the caller's model) and
-  /// exactly `constraint_rows` constraint rows in total. Throws ModelError for a negative count.
-  HybridDynamics(const Model<Scalar>& model, int constraint_rows)
-      : model_(model), ws_(model_), m_(constraint_rows) {
-    if (constraint_rows < 0) throw ModelError("HybridDynamics: negative constraint count");
-    const int n = model_.dof();
-    subtree_end_.assign(n, 0);
-    for (int i = n - 1; i >= 0; --i) {
-      subtree_end_[i] = std::max(subtree_end_[i], i + 1);
-      if (model_.parent(i) != kRootBody) subtree_end_[model_.parent(i)] = std::max(subtree_end_[model_.parent(i)], subtree_end_[i]);
-    }
-    unit_forces_.assign(n, Matrix6X<Scalar>::Zero(6, m_));
-    base_unit_forces_.setZero(6, m_);
-    energy_.assign(n, VectorX<Scalar>::Zero(m_));
-    base_energy_.setZero(m_);
-    w_.setZero(m_, n);
-    w_scratch_.setZero(m_);
-    col_begin_.assign(n, 0);
-    col_end_.assign(n, 0);
-    columns_body_.setZero(6, m_);
-    column_body_.assign(m_, kRootBody);
-    column_user_.assign(m_, 0);
-    set_of_column_.assign(m_, 0);
-    set_order_.reserve(m_);
-    set_offset_.reserve(m_ + 1);
-    rhs_.setZero(m_);
-    b_spatial_.setZero(m_);
-    nu_internal_.setZero(m_);
-    nu_.setZero(m_);
-    unmet_.setZero(m_);
-    qdd_.setZero(n);
-    tau_constraint_.setZero(n);
-    body_constraint_force_.assign(n, Force<Scalar>());
-    acc_.assign(n, Motion<Scalar>());
-    if (m_ > 0) policy_.resize(m_);
-  }
+  /// exactly `constraint_rows` constraint rows in total (at most Policy::MaxRows). Throws ModelError
+  /// for a negative or too large count.
+  HybridDynamics(const Model<Scalar>& model, int constraint_rows);
 
-  /// Solves one instant. Allocates nothing and never throws; returns InvalidInput (and computes
-  /// nothing) if sizes, link indices or numbers are wrong.
-  SolveStatus compute(const ConstVectorRef<Scalar>& q, const ConstVectorRef<Scalar>& qd,
-                      const ConstVectorRef<Scalar>& tau, const Vector3<Scalar>& gravity,
-                      const LinkWrenches<Scalar>& wrenches, const AccelerationConstraints<Scalar>& constraints) noexcept {
-    if (!validate(q, qd, tau, gravity, wrenches, constraints)) return status_ = SolveStatus::InvalidInput;
-    const int n = model_.dof();
-    const Motion<Scalar> a_base(-gravity, Vector3<Scalar>::Zero());
-    forwardKinematics(model_, ws_, q, qd);
-    gatherExternalWrenches(model_, ws_, wrenches);
-    if (m_ > 0) {  // with m = 0 every column range stays empty, as the constructor left it
-      layoutColumns(constraints);
-      loadConstraints(constraints, gravity);
-    }
+  /// Solves one instant. Allocates nothing and never throws; when an input is wrong it computes
+  /// nothing and the Status says which input (and which constraint set and row).
+  Status compute(const ConstVectorRef<Scalar>& q, const ConstVectorRef<Scalar>& qd, const ConstVectorRef<Scalar>& tau,
+                 const Vector3<Scalar>& gravity, const LinkWrenches<Scalar>& wrenches,
+                 const AccelerationConstraints<Scalar>& constraints) noexcept;
 
-    // Outward: rigid-body inertias and bias forces.
-    for (int i = 0; i < n; ++i) detail::initArticulatedBody(model_, ws_, i);
-    // Inward: articulated inertias, unit constraint forces, coupling matrix and acceleration energy.
-    if (m_ > 0) policy_.reset();
-    for (int i = n - 1; i >= 0; --i) inwardStep(i, tau);
-    // Base: L ν = A_0ᵀ a_0 + e_0 − b'.
-    if (m_ > 0) {  // with no constraints this is exactly ABA
-      policy_.finish();
-      for (int c = 0; c < m_; ++c)
-        rhs_[c] = dot(a_base, Force<Scalar>::fromVector(base_unit_forces_.col(c))) + base_energy_[c] - b_spatial_[c];
-      policy_.solve(rhs_, nu_internal_);
-    }
-    // Outward: joint and link accelerations.
-    for (int i = 0; i < n; ++i) {
-      const int p = model_.parent(i);
-      const Motion<Scalar> a_in = ws_.x_parent[i].applyInverse(p == kRootBody ? a_base : acc_[p]) + ws_.c[i];
-      const int cb = col_begin_[i], cc = col_end_[i] - col_begin_[i];
-      const Scalar constraint_term = cc > 0 ? Scalar(w_.col(i).segment(cb, cc).dot(nu_internal_.segment(cb, cc))) : Scalar(0);
-      qdd_[i] = (ws_.u[i] - dot(a_in, ws_.u_force[i]) - constraint_term) / ws_.d[i];
-      acc_[i] = a_in + model_.motionSubspace(i) * qdd_[i];
-    }
-    for (int i = 0; i < n; ++i) acc_[i] -= detail::baseAccelerationInBody(ws_, i, gravity);  // true accelerations
-    finishOutputs(constraints);
-    return status_ = SolveStatus::Success;
-  }
-
-  SolveStatus info() const { return status_; }
+  /// The Status of the last compute.
+  Status info() const { return status_; }
   int constraintRows() const { return m_; }
   const Model<Scalar>& model() const { return model_; }
 
   /// q̈ (dim dof, model order).
   const VectorX<Scalar>& jointAccelerations() const { return qdd_; }
   /// ν, one per constraint row, sets in the order given and rows in their order (minimum norm).
-  const VectorX<Scalar>& constraintForces() const { return nu_; }
+  const ConstraintVector& constraintForces() const { return nu_; }
   /// The joint torques the constraints require on top of τ: commanding τ + tauConstraint() realises
   /// q̈ exactly (= RNEA(q, q̇, q̈, f_ext) − τ = Jᵀ F_c). Not KDL's constraint_torques.
   const VectorX<Scalar>& tauConstraint() const { return tau_constraint_; }
   /// directions[k] · a − b[k] per row after solving (zero where the task is feasible).
-  const VectorX<Scalar>& unmet() const { return unmet_; }
+  const ConstraintVector& unmet() const { return unmet_; }
   /// The wrench constraint set `set` exerts on its link, −A ν_k, in that set's frame.
   Force<Scalar> constraintWrench(int set) const {
     const int begin = set_offset_[set];
     const int count = set_offset_[set + 1] - begin;
     return Force<Scalar>::fromVector(Vector6<Scalar>(-(directions_.middleCols(begin, count) * nu_.segment(begin, count))));
   }
-  /// True acceleration of any link in `frame` (gravity is not an acceleration).
-  Motion<Scalar> linkAcceleration(int link, Frame frame, AccelerationKind kind) const {
-    const int b = model_.linkBody(link);
-    if (b == kRootBody) return Motion<Scalar>();
-    const Transform<Scalar> x = frameInBody(model_, ws_, link, frame);
-    return toAccelerationKind(x.applyInverse(acc_[b]), x.applyInverse(ws_.v[b]), kind);
+  /// True acceleration of any link in `frame` (gravity is not an acceleration): the kinematics'
+  /// linkAcceleration on workspace().
+  Motion<Scalar> linkAcceleration(LinkIndex link, ReferenceFrame frame, AccelerationKind kind) const {
+    return vereshchagin::linkAcceleration(model_, ws_, link, frame, kind);
   }
-  /// The kinematics of the last compute (poses, velocities).
+  /// The workspace of the last compute: poses, velocities, true accelerations ws.a, articulated terms.
   const Workspace<Scalar>& workspace() const { return ws_; }
-  /// The policy after the last compute: rank(), status(), lostDirections() in INTERNAL column order
+  /// The policy after the last compute: rank(), info(), lostCombinations() in INTERNAL column order
   /// (see internalToUserColumn), and its own factors.
   const Policy& policy() const { return policy_; }
   Policy& policy() { return policy_; }
   /// The user's row index of internal column c (columns are sorted by body internally).
   int internalToUserColumn(int c) const { return column_user_[c]; }
   /// L in the user's row order (allocates: for diagnostics and tests).
-  MatrixX<Scalar> couplingMatrix() const {
-    MatrixX<Scalar> internal(m_, m_), user(m_, m_);
-    policy_.reconstruct(internal);
-    for (int a = 0; a < m_; ++a)
-      for (int b = 0; b < m_; ++b) user(column_user_[a], column_user_[b]) = internal(a, b);
-    return user;
-  }
-  /// w_i = A_iᵀ S_i per joint (internal column order), D_i per joint: the rank-one stream the policy saw.
+  MatrixX<Scalar> couplingMatrix() const;
+  /// w_i = A_iᵀ S_i per joint (internal column order, zero outside the joint's subtree columns), and
+  /// D_i per joint: the rank-one stream the policy saw.
   const MatrixX<Scalar>& couplingTerms() const { return w_; }
   const VectorX<Scalar>& jointArticulatedInertias() const { return ws_.d; }
   /// Bodies [i, subtreeBodyEnd(i)) form the subtree of body i (model order is depth-first).
-  int subtreeBodyEnd(int body) const { return subtree_end_[body]; }
+  BodyIndex subtreeBodyEnd(BodyIndex body) const { return subtree_end_[body]; }
   /// The constraint set of internal column c.
   int setOfInternalColumn(int c) const { return set_of_column_[c]; }
-  /// The body columns [col_begin, col_end) of the constraints in the subtree of body i (internal order).
-  int subtreeColumnBegin(int body) const { return col_begin_[body]; }
-  int subtreeColumnEnd(int body) const { return col_end_[body]; }
+  /// The columns [begin, end) of the constraints in the subtree of body i (internal order).
+  int subtreeColumnBegin(BodyIndex body) const { return col_begin_[body]; }
+  int subtreeColumnEnd(BodyIndex body) const { return col_end_[body]; }
 
  private:
-  bool validate(const ConstVectorRef<Scalar>& q, const ConstVectorRef<Scalar>& qd, const ConstVectorRef<Scalar>& tau,
-                const Vector3<Scalar>& gravity, const LinkWrenches<Scalar>& wrenches,
-                const AccelerationConstraints<Scalar>& constraints) const {
-    const int n = model_.dof();
-    if (q.size() != n || qd.size() != n || tau.size() != n) return false;
-    if (!q.allFinite() || !qd.allFinite() || !tau.allFinite() || !gravity.allFinite()) return false;
-    for (const auto& w : wrenches)
-      if (w.link < 0 || w.link >= model_.linkCount() || !w.wrench.toVector().allFinite()) return false;
-    if (static_cast<int>(constraints.size()) > m_ && m_ > 0) return false;
-    int m = 0;
-    for (const auto& s : constraints) {
-      if (s.link < 0 || s.link >= model_.linkCount()) return false;
-      if (s.directions.rows() != 6 || s.directions.cols() == 0 || s.acceleration_energy.size() != s.directions.cols())
-        return false;
-      if (!s.directions.allFinite() || !s.acceleration_energy.allFinite()) return false;
-      m += static_cast<int>(s.directions.cols());
-    }
-    return m == m_;
-  }
-
-  // Internal column order: sets sorted (stably) by body, so each subtree's columns are contiguous.
-  void layoutColumns(const AccelerationConstraints<Scalar>& constraints) {
-    const int sets = static_cast<int>(constraints.size());
-    set_order_.resize(sets);
-    set_offset_.resize(sets + 1);
-    int offset = 0;
-    for (int k = 0; k < sets; ++k) {
-      set_order_[k] = k;
-      set_offset_[k] = offset;
-      offset += static_cast<int>(constraints[k].directions.cols());
-    }
-    set_offset_[sets] = offset;
-    auto body_of = [&](int k) { return model_.linkBody(constraints[k].link); };
-    for (int a = 1; a < sets; ++a)  // insertion sort: stable, allocation-free, sets are few
-      for (int b = a; b > 0 && body_of(set_order_[b - 1]) > body_of(set_order_[b]); --b)
-        std::swap(set_order_[b - 1], set_order_[b]);
-    int c = 0;
-    for (int k : set_order_)
-      for (int j = 0; j < constraints[k].directions.cols(); ++j, ++c) {
-        column_body_[c] = body_of(k);
-        column_user_[c] = set_offset_[k] + j;
-        set_of_column_[c] = k;
-      }
-    // Subtree column ranges: bodies [i, subtree_end_i) own columns [col_begin_i, col_end_i).
-    const int n = model_.dof();
-    for (int i = 0; i < n; ++i) {
-      col_begin_[i] = static_cast<int>(std::lower_bound(column_body_.begin(), column_body_.end(), i) - column_body_.begin());
-      col_end_[i] = static_cast<int>(std::lower_bound(column_body_.begin(), column_body_.end(), subtree_end_[i]) - column_body_.begin());
-    }
-  }
-
-  // Constraint columns in body coordinates, and b' = b + gravity and classical corrections.
-  void loadConstraints(const AccelerationConstraints<Scalar>& constraints, const Vector3<Scalar>& gravity) {
-    const int n = model_.dof();
-    for (int i = 0; i < n; ++i) {
-      unit_forces_[i].middleCols(col_begin_[i], col_end_[i] - col_begin_[i]).setZero();
-      energy_[i].segment(col_begin_[i], col_end_[i] - col_begin_[i]).setZero();
-    }
-    base_unit_forces_.setZero();
-    base_energy_.setZero();
-    int c = 0;  // internal column
-    for (int k : set_order_) {
-      const auto& set = constraints[k];
-      const int body = model_.linkBody(set.link);
-      const Transform<Scalar> x = frameInBody(model_, ws_, set.link, set.frame);
-      const Motion<Scalar> v = body == kRootBody ? Motion<Scalar>() : x.applyInverse(ws_.v[body]);
-      const Vector3<Scalar> classical = v.angular().cross(v.linear());
-      // The base acceleration −g in the body: cancels the gravity the inward sweep puts into e.
-      const Motion<Scalar> a_base = body == kRootBody ? Motion<Scalar>(-gravity, Vector3<Scalar>::Zero())
-                                                      : detail::baseAccelerationInBody(ws_, body, gravity);
-      for (int row = 0; row < set.directions.cols(); ++row, ++c) {
-        directions_.col(column_user_[c]) = set.directions.col(row);
-        const Force<Scalar> a_f = Force<Scalar>::fromVector(set.directions.col(row));
-        const Force<Scalar> a_body = x * a_f;
-        Scalar b = set.acceleration_energy[row] + dot(a_base, a_body);
-        if (set.kind == AccelerationKind::Classical) b -= a_f.linear().dot(classical);
-        columns_body_.col(c) = a_body.toVector();
-        // Rigid with the base (body −1): Aᵀ a = 0 always; L has a zero row, and r = −b is what is left.
-        (body == kRootBody ? base_unit_forces_ : unit_forces_[body]).col(c) = a_body.toVector();
-        b_spatial_[c] = b;
-      }
-    }
-  }
-
-  void inwardStep(int i, const ConstVectorRef<Scalar>& tau) {
-    detail::articulatedInwardStep(model_, ws_, i, tau[i]);
-    const int cb = col_begin_[i], cc = col_end_[i] - col_begin_[i];
-    if (cc == 0) return;
-    // w_i = A_iᵀ S_i: S is one axis, in the linear half of a prismatic joint, else the angular half.
-    const Vector3<Scalar>& axis = model_.jointAxis(i);
-    const int half = model_.jointType(i) == JointType::Prismatic ? 0 : 3;
-    Matrix6X<Scalar>& a_i = unit_forces_[i];
-    for (int c = cb; c < cb + cc; ++c) w_(c, i) = axis.dot(a_i.col(c).template segment<3>(half));
-    w_scratch_.segment(cb, cc) = w_.col(i).segment(cb, cc);
-    policy_.addRankOne(w_scratch_, ws_.d[i], cb, cc);
-    // A^a = A − (U/D) wᵀ, the energy the subtree's constraints see through this joint, and both
-    // handed to the parent (columns transformed as forces, X* A^a).
-    const int p = model_.parent(i);
-    const Scalar d_inv = Scalar(1) / ws_.d[i];
-    const Vector6<Scalar> u_over_d = ws_.u_force[i].toVector() * d_inv;
-    const Scalar u_scaled = ws_.u[i] * d_inv;
-    const Motion<Scalar>& c_i = ws_.c[i];
-    const Matrix3<Scalar>& r = ws_.x_parent[i].rotation();
-    const Vector3<Scalar>& pos = ws_.x_parent[i].translation();
-    Matrix6X<Scalar>& a_parent = p == kRootBody ? base_unit_forces_ : unit_forces_[p];
-    VectorX<Scalar>& e_parent = p == kRootBody ? base_energy_ : energy_[p];
-    for (int c = cb; c < cb + cc; ++c) {
-      auto column = a_i.col(c);
-      column -= u_over_d * w_(c, i);
-      const Scalar e = energy_[i][c] + c_i.linear().dot(column.template head<3>()) +
-                       c_i.angular().dot(column.template tail<3>()) + w_(c, i) * u_scaled;
-      energy_[i][c] = e;
-      e_parent[c] += e;
-      const Vector3<Scalar> linear = r * column.template head<3>();
-      a_parent.col(c).template head<3>() += linear;
-      a_parent.col(c).template tail<3>() += r * column.template tail<3>() + pos.cross(linear);
-    }
-  }
-
-  void finishOutputs(const AccelerationConstraints<Scalar>& constraints) {
-    const int n = model_.dof();
-    if (m_ == 0) {
-      tau_constraint_.setZero();
-      return;
-    }
-    for (int c = 0; c < m_; ++c) nu_[column_user_[c]] = nu_internal_[c];
-    // Constraint torques: the wrenches −A ν on the bodies, accumulated inward and projected on S.
-    for (int i = 0; i < n; ++i) body_constraint_force_[i] = Force<Scalar>();
-    for (int c = 0; c < m_; ++c)
-      if (column_body_[c] != kRootBody)
-        body_constraint_force_[column_body_[c]] -= Force<Scalar>::fromVector(columns_body_.col(c)) * nu_internal_[c];
-    for (int i = n - 1; i >= 0; --i) {
-      tau_constraint_[i] = dot(model_.motionSubspace(i), body_constraint_force_[i]);
-      const int p = model_.parent(i);
-      if (p != kRootBody) body_constraint_force_[p] += ws_.x_parent[i] * body_constraint_force_[i];
-    }
-    // Residuals of the rows as written (one link acceleration per set).
-    for (int k = 0; k < static_cast<int>(constraints.size()); ++k) {
-      const auto& set = constraints[k];
-      const Motion<Scalar> a = linkAcceleration(set.link, set.frame, set.kind);
-      for (int row = 0; row < set.directions.cols(); ++row)
-        unmet_[set_offset_[k] + row] =
-            dot(a, Force<Scalar>::fromVector(set.directions.col(row))) - set.acceleration_energy[row];
-    }
-  }
+  static int checkedRowCount(int rows);
+  Status validate(const ConstVectorRef<Scalar>& q, const ConstVectorRef<Scalar>& qd, const ConstVectorRef<Scalar>& tau,
+                  const Vector3<Scalar>& gravity, const LinkWrenches<Scalar>& wrenches,
+                  const AccelerationConstraints<Scalar>& constraints) const;
+  void layoutColumns(const AccelerationConstraints<Scalar>& constraints);
+  void loadConstraints(const AccelerationConstraints<Scalar>& constraints, const Vector3<Scalar>& gravity);
+  void inwardStep(BodyIndex i, const ConstVectorRef<Scalar>& tau);
+  void solveAtBase(const Vector3<Scalar>& gravity);
+  void outwardSweep(const Vector3<Scalar>& gravity);
+  void constraintTorques();
+  void residuals(const AccelerationConstraints<Scalar>& constraints);
 
   Model<Scalar> model_;
   Workspace<Scalar> ws_;
   int m_;
   Policy policy_;
-  SolveStatus status_ = SolveStatus::Success;
-  std::vector<int> subtree_end_, col_begin_, col_end_;
+  Status status_;
+  std::vector<BodyIndex> subtree_end_;
+  std::vector<int> col_begin_, col_end_;
   std::vector<Matrix6X<Scalar>> unit_forces_;   // A_i per body (6 × m, only its subtree's columns used)
   Matrix6X<Scalar> base_unit_forces_;           // A_0 in root coordinates
   std::vector<VectorX<Scalar>> energy_;         // acceleration energy e_i per body
   VectorX<Scalar> base_energy_;
   MatrixX<Scalar> w_;                           // w_i per joint (m × n)
-  VectorX<Scalar> w_scratch_;
   Matrix6X<Scalar> columns_body_;               // each constraint column in its body's coordinates
-  Matrix6X<Scalar> directions_ = Matrix6X<Scalar>::Zero(6, m_);  // as given, user order
-  std::vector<int> column_body_, column_user_, set_of_column_, set_order_, set_offset_;
-  VectorX<Scalar> rhs_, b_spatial_, nu_internal_, nu_, unmet_, qdd_, tau_constraint_;
+  Matrix6X<Scalar> directions_;                 // as given, user order
+  std::vector<BodyIndex> column_body_;
+  std::vector<int> column_user_, set_of_column_, set_order_, set_offset_;
+  ConstraintVector rhs_, b_spatial_, nu_internal_, nu_, unmet_;
+  VectorX<Scalar> qdd_, tau_constraint_;
   std::vector<Force<Scalar>> body_constraint_force_;
-  std::vector<Motion<Scalar>> acc_;
 };
+
+// --- set-up ----------------------------------------------------------------------------------------
+
+template <typename Scalar, typename Policy>
+int HybridDynamics<Scalar, Policy>::checkedRowCount(int rows) {
+  if (rows < 0) throw ModelError("HybridDynamics: negative constraint count (" + std::to_string(rows) + ")");
+  if (Policy::MaxRows != Eigen::Dynamic && rows > Policy::MaxRows)
+    throw ModelError("HybridDynamics: " + std::to_string(rows) + " constraint rows, but the policy holds at most " +
+                     std::to_string(Policy::MaxRows));
+  return rows;
+}
+
+template <typename Scalar, typename Policy>
+HybridDynamics<Scalar, Policy>::HybridDynamics(const Model<Scalar>& model, int constraint_rows)
+    : model_(model), ws_(model_), m_(checkedRowCount(constraint_rows)) {
+  const int n = model_.dof();
+  subtree_end_.assign(n, BodyIndex(0));
+  for (BodyIndex i(n - 1); i >= 0; --i) {
+    subtree_end_[i] = std::max(subtree_end_[i], BodyIndex(i + 1));
+    const BodyIndex p = model_.parent(i);
+    if (p != kRootBody) subtree_end_[p] = std::max(subtree_end_[p], subtree_end_[i]);
+  }
+  unit_forces_.assign(n, Matrix6X<Scalar>::Zero(6, m_));
+  base_unit_forces_.setZero(6, m_);
+  energy_.assign(n, VectorX<Scalar>::Zero(m_));
+  base_energy_.setZero(m_);
+  w_.setZero(m_, n);
+  col_begin_.assign(n, 0);
+  col_end_.assign(n, 0);
+  columns_body_.setZero(6, m_);
+  directions_.setZero(6, m_);
+  column_body_.assign(m_, kRootBody);
+  column_user_.assign(m_, 0);
+  set_of_column_.assign(m_, 0);
+  set_order_.reserve(m_);
+  set_offset_.reserve(m_ + 1);
+  set_offset_.assign(1, 0);
+  rhs_.setZero(m_);
+  b_spatial_.setZero(m_);
+  nu_internal_.setZero(m_);
+  nu_.setZero(m_);
+  unmet_.setZero(m_);
+  qdd_.setZero(n);
+  tau_constraint_.setZero(n);
+  body_constraint_force_.assign(n, Force<Scalar>());
+  if (m_ > 0) policy_.resize(m_);
+}
+
+// --- one instant -----------------------------------------------------------------------------------
+
+template <typename Scalar, typename Policy>
+Status HybridDynamics<Scalar, Policy>::compute(const ConstVectorRef<Scalar>& q, const ConstVectorRef<Scalar>& qd,
+                                               const ConstVectorRef<Scalar>& tau, const Vector3<Scalar>& gravity,
+                                               const LinkWrenches<Scalar>& wrenches,
+                                               const AccelerationConstraints<Scalar>& constraints) noexcept {
+  status_ = validate(q, qd, tau, gravity, wrenches, constraints);
+  if (!status_.ok()) return status_;
+  const int n = model_.dof();
+  detail::positionSweep(model_, ws_, q);
+  detail::velocitySweep(model_, ws_, qd);
+  detail::gatherExternalWrenches(model_, ws_, wrenches);
+  if (m_ > 0) {  // with m = 0 every column range stays empty, as the constructor left it
+    layoutColumns(constraints);
+    loadConstraints(constraints, gravity);
+    policy_.setZero();
+  }
+  for (BodyIndex i(0); i < n; ++i) detail::initArticulatedBody(model_, ws_, i);
+  for (BodyIndex i(n - 1); i >= 0; --i) inwardStep(i, tau);
+  if (m_ > 0) solveAtBase(gravity);  // with no constraints this is exactly ABA
+  outwardSweep(gravity);
+  if (m_ > 0) {
+    for (int c = 0; c < m_; ++c) nu_[column_user_[c]] = nu_internal_[c];
+    constraintTorques();
+    residuals(constraints);
+  } else {
+    tau_constraint_.setZero();
+  }
+  return status_;
+}
+
+template <typename Scalar, typename Policy>
+Status HybridDynamics<Scalar, Policy>::validate(const ConstVectorRef<Scalar>& q, const ConstVectorRef<Scalar>& qd,
+                                                const ConstVectorRef<Scalar>& tau, const Vector3<Scalar>& gravity,
+                                                const LinkWrenches<Scalar>& wrenches,
+                                                const AccelerationConstraints<Scalar>& constraints) const {
+  Status s = detail::checkDynamicsInput(model_, ws_, q, qd, gravity, wrenches);
+  if (s.ok()) s = detail::checkJointVector(tau, model_.dof(), InputError::TorqueSize, InputError::NonFiniteTorque);
+  if (!s.ok()) return s;
+  int m = 0;
+  for (std::size_t k = 0; k < constraints.size(); ++k) {
+    const auto& set = constraints[k];
+    const int item = static_cast<int>(k);
+    s = detail::checkLink(model_, set.link, item);
+    if (!s.ok()) return s;
+    const int rows = static_cast<int>(set.directions.cols());
+    if (rows == 0 || set.acceleration_energy.size() != rows)
+      return Status::failure(InputError::ConstraintShape, item, -1, rows, static_cast<int>(set.acceleration_energy.size()));
+    for (int row = 0; row < rows; ++row)
+      if (!set.directions.col(row).allFinite() || !detail::isFiniteScalar(set.acceleration_energy[row]))
+        return Status::failure(InputError::NonFiniteConstraint, item, row);
+    m += rows;
+  }
+  if (m != m_) return Status::failure(InputError::ConstraintRowCount, -1, -1, m_, m);
+  return s;
+}
+
+// Internal column order: sets sorted (stably) by body, so each subtree's columns are contiguous.
+template <typename Scalar, typename Policy>
+void HybridDynamics<Scalar, Policy>::layoutColumns(const AccelerationConstraints<Scalar>& constraints) {
+  const int sets = static_cast<int>(constraints.size());
+  set_order_.resize(sets);
+  set_offset_.resize(sets + 1);
+  int offset = 0;
+  for (int k = 0; k < sets; ++k) {
+    set_order_[k] = k;
+    set_offset_[k] = offset;
+    offset += static_cast<int>(constraints[k].directions.cols());
+  }
+  set_offset_[sets] = offset;
+  auto body_of = [&](int k) { return model_.bodyOfLink(constraints[k].link); };
+  for (int a = 1; a < sets; ++a)  // insertion sort: stable, allocation-free, sets are few
+    for (int b = a; b > 0 && body_of(set_order_[b - 1]) > body_of(set_order_[b]); --b)
+      std::swap(set_order_[b - 1], set_order_[b]);
+  int c = 0;
+  for (int k : set_order_)
+    for (int j = 0; j < constraints[k].directions.cols(); ++j, ++c) {
+      column_body_[c] = body_of(k);
+      column_user_[c] = set_offset_[k] + j;
+      set_of_column_[c] = k;
+    }
+  // Subtree column ranges: bodies [i, subtree_end_i) own columns [col_begin_i, col_end_i).
+  for (BodyIndex i(0); i < model_.dof(); ++i) {
+    col_begin_[i] = static_cast<int>(std::lower_bound(column_body_.begin(), column_body_.end(), i) - column_body_.begin());
+    col_end_[i] =
+        static_cast<int>(std::lower_bound(column_body_.begin(), column_body_.end(), subtree_end_[i]) - column_body_.begin());
+  }
+}
+
+// Constraint columns in body coordinates, and b' = b + gravity and classical corrections.
+template <typename Scalar, typename Policy>
+void HybridDynamics<Scalar, Policy>::loadConstraints(const AccelerationConstraints<Scalar>& constraints,
+                                                     const Vector3<Scalar>& gravity) {
+  for (BodyIndex i(0); i < model_.dof(); ++i) {
+    unit_forces_[i].middleCols(col_begin_[i], col_end_[i] - col_begin_[i]).setZero();
+    energy_[i].segment(col_begin_[i], col_end_[i] - col_begin_[i]).setZero();
+  }
+  base_unit_forces_.setZero();
+  base_energy_.setZero();
+  int c = 0;  // internal column
+  for (int k : set_order_) {
+    const auto& set = constraints[k];
+    const BodyIndex body = model_.bodyOfLink(set.link);
+    const Transform<Scalar> x = frameInBody(model_, ws_, set.link, set.frame);
+    const Motion<Scalar> v = body == kRootBody ? Motion<Scalar>() : x.applyInverse(ws_.v[body]);
+    const Vector3<Scalar> classical = v.angular().cross(v.linear());
+    // The base acceleration −g in the body: cancels the gravity the inward sweep puts into e.
+    const Motion<Scalar> a_base = body == kRootBody ? Motion<Scalar>(-gravity, Vector3<Scalar>::Zero())
+                                                    : detail::baseAccelerationInBody(ws_, body, gravity);
+    for (int row = 0; row < set.directions.cols(); ++row, ++c) {
+      directions_.col(column_user_[c]) = set.directions.col(row);
+      const Force<Scalar> a_f = Force<Scalar>::fromVector(set.directions.col(row));
+      const Force<Scalar> a_body = x * a_f;
+      Scalar b = set.acceleration_energy[row] + dot(a_base, a_body);
+      if (set.kind == AccelerationKind::Classical) b -= a_f.linear().dot(classical);
+      columns_body_.col(c) = a_body.toVector();
+      // Rigid with the base (body −1): Aᵀ a = 0 always; L has a zero row, and r = −b is what is left.
+      (body == kRootBody ? base_unit_forces_ : unit_forces_[body]).col(c) = a_body.toVector();
+      b_spatial_[c] = b;
+    }
+  }
+}
+
+template <typename Scalar, typename Policy>
+void HybridDynamics<Scalar, Policy>::inwardStep(BodyIndex i, const ConstVectorRef<Scalar>& tau) {
+  detail::articulatedInwardStep(model_, ws_, i, tau[i]);
+  if (m_ == 0) return;
+  // Entries outside this joint's columns stay zero, so that the report can sum whole subtree ranges.
+  w_.col(i).setZero();
+  const int cb = col_begin_[i], cc = col_end_[i] - col_begin_[i];
+  if (cc == 0) return;
+  // w_i = A_iᵀ S_i: S is one axis, in the linear half of a prismatic joint, else the angular half.
+  const Vector3<Scalar>& axis = model_.bodyJointAxis(i);
+  const int half = model_.bodyJointType(i) == JointType::Prismatic ? 0 : 3;
+  Matrix6X<Scalar>& a_i = unit_forces_[i];
+  for (int c = cb; c < cb + cc; ++c) w_(c, i) = axis.dot(a_i.col(c).template segment<3>(half));
+  const Scalar d_inv = Scalar(1) / ws_.d[i];
+  policy_.rankUpdate(w_.col(i).segment(cb, cc), d_inv, cb);
+  // A^a = A − (U/D) wᵀ, the energy the subtree's constraints see through this joint, and both
+  // handed to the parent (columns transformed as forces, X* A^a).
+  const BodyIndex p = model_.parent(i);
+  const Vector6<Scalar> u_over_d = ws_.u_force[i].toVector() * d_inv;
+  const Scalar u_scaled = ws_.u[i] * d_inv;
+  const Motion<Scalar>& c_i = ws_.c[i];
+  const Matrix3<Scalar>& r = ws_.x_parent[i].rotation();
+  const Vector3<Scalar>& pos = ws_.x_parent[i].translation();
+  Matrix6X<Scalar>& a_parent = p == kRootBody ? base_unit_forces_ : unit_forces_[p];
+  VectorX<Scalar>& e_parent = p == kRootBody ? base_energy_ : energy_[p];
+  for (int c = cb; c < cb + cc; ++c) {
+    auto column = a_i.col(c);
+    column -= u_over_d * w_(c, i);
+    const Scalar e = energy_[i][c] + c_i.linear().dot(column.template head<3>()) +
+                     c_i.angular().dot(column.template tail<3>()) + w_(c, i) * u_scaled;
+    energy_[i][c] = e;
+    e_parent[c] += e;
+    const Vector3<Scalar> linear = r * column.template head<3>();
+    a_parent.col(c).template head<3>() += linear;
+    a_parent.col(c).template tail<3>() += r * column.template tail<3>() + pos.cross(linear);
+  }
+}
+
+// L ν = A_0ᵀ a_0 + e_0 − b'.
+template <typename Scalar, typename Policy>
+void HybridDynamics<Scalar, Policy>::solveAtBase(const Vector3<Scalar>& gravity) {
+  const Motion<Scalar> a_base(-gravity, Vector3<Scalar>::Zero());
+  policy_.compute();
+  for (int c = 0; c < m_; ++c)
+    rhs_[c] = dot(a_base, Force<Scalar>::fromVector(base_unit_forces_.col(c))) + base_energy_[c] - b_spatial_[c];
+  policy_.solve(rhs_, nu_internal_);
+}
+
+// Joint and link accelerations: ABA's outward step with the constraint term w_iᵀ ν.
+template <typename Scalar, typename Policy>
+void HybridDynamics<Scalar, Policy>::outwardSweep(const Vector3<Scalar>& gravity) {
+  const Motion<Scalar> a_base(-gravity, Vector3<Scalar>::Zero());
+  for (BodyIndex i(0); i < model_.dof(); ++i) {
+    const int cb = col_begin_[i], cc = col_end_[i] - col_begin_[i];
+    const Scalar constraint_term = cc > 0 ? Scalar(w_.col(i).segment(cb, cc).dot(nu_internal_.segment(cb, cc))) : Scalar(0);
+    qdd_[i] = detail::articulatedOutwardStep(model_, ws_, i, a_base, constraint_term);
+  }
+  detail::removeGravity(model_, ws_, gravity);
+}
+
+// The wrenches −A ν on the bodies, accumulated inward and projected on S.
+template <typename Scalar, typename Policy>
+void HybridDynamics<Scalar, Policy>::constraintTorques() {
+  const int n = model_.dof();
+  for (int i = 0; i < n; ++i) body_constraint_force_[i] = Force<Scalar>();
+  for (int c = 0; c < m_; ++c)
+    if (column_body_[c] != kRootBody)
+      body_constraint_force_[column_body_[c]] -= Force<Scalar>::fromVector(columns_body_.col(c)) * nu_internal_[c];
+  for (BodyIndex i(n - 1); i >= 0; --i) {
+    tau_constraint_[i] = dot(model_.motionSubspace(i), body_constraint_force_[i]);
+    const BodyIndex p = model_.parent(i);
+    if (p != kRootBody) body_constraint_force_[p] += ws_.x_parent[i] * body_constraint_force_[i];
+  }
+}
+
+// Residuals of the rows as written (one link acceleration per set).
+template <typename Scalar, typename Policy>
+void HybridDynamics<Scalar, Policy>::residuals(const AccelerationConstraints<Scalar>& constraints) {
+  for (int k = 0; k < static_cast<int>(constraints.size()); ++k) {
+    const auto& set = constraints[k];
+    const Motion<Scalar> a = linkAcceleration(set.link, set.frame, set.kind);
+    for (int row = 0; row < set.directions.cols(); ++row)
+      unmet_[set_offset_[k] + row] = dot(a, Force<Scalar>::fromVector(set.directions.col(row))) - set.acceleration_energy[row];
+  }
+}
+
+template <typename Scalar, typename Policy>
+MatrixX<Scalar> HybridDynamics<Scalar, Policy>::couplingMatrix() const {
+  typename Policy::Matrix internal(m_, m_);
+  MatrixX<Scalar> user(m_, m_);
+  if (m_ == 0) return user;
+  policy_.reconstructedMatrix(internal);
+  for (int a = 0; a < m_; ++a)
+    for (int b = 0; b < m_; ++b) user(column_user_[a], column_user_[b]) = internal(a, b);
+  return user;
+}
 
 }  // namespace vereshchagin

@@ -30,9 +30,13 @@ int main() {
   const Model<double> model = loadUrdfString(xml);  // an unexpected UrdfError ends the program (non-zero)
   Workspace<double> ws(model);
   const VectorX<double> q = VectorX<double>::Zero(1);
-  forwardKinematics(model, ws, q);
+  const Status status = forwardKinematics(model, ws, q);
+  if (!status.ok()) {
+    std::printf("consumer: forwardKinematics failed: %s\n", describe(status).c_str());
+    return 1;
+  }
   const double height = linkPose(model, ws, model.linkIndex("arm")).translation().z();
-  std::printf("consumer: URDF joint '%s', %d dof, arm at z = %.3f\n", model.jointName(0).c_str(), model.dof(), height);
+  std::printf("consumer: URDF joint '%s', %d dof, arm at z = %.3f\n", model.jointNames()[0].c_str(), model.dof(), height);
   if (model.dof() != 1 || !(std::abs(height - 1.0) < 1e-12)) return 1;
   try {
     loadUrdfString("<robot name=\"broken\">");

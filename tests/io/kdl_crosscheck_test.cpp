@@ -3,9 +3,9 @@
 // segments), compared at random states: tip and per-link FK, RNEA with and without a tool wrench, and
 // forward dynamics (ChainFdSolver_RNE) against our ABA, also with KDL's joint (rotor) inertia.
 //
-// KDL conventions used (reference/kdl.md): ChainIdSolver_RNE / ChainFdSolver_RNE take gravity g itself;
+// KDL conventions used: ChainIdSolver_RNE / ChainFdSolver_RNE take gravity g itself;
 // f_ext[i] is the wrench applied by the environment on segment i, in segment i's tip frame (= the URDF
-// link frame) with the reference point at its origin — our Frame::Link.
+// link frame) with the reference point at its origin — our ReferenceFrame::Link.
 
 #include <algorithm>
 #include <cmath>
@@ -23,10 +23,10 @@
 #include <kdl/tree.hpp>
 #include <kdl_parser/kdl_parser.hpp>
 
-#include <vereshchagin/io/urdf.hpp>
-#include <vereshchagin/vereshchagin.hpp>
-
-#include "../support/random.hpp"
+#include "support/random.hpp"
+#include "support/status_assertions.hpp"
+#include "vereshchagin/io/urdf.hpp"
+#include "vereshchagin/precompiled.hpp"
 
 namespace vereshchagin {
 namespace {
@@ -50,7 +50,7 @@ VectorX<double> uniformVector(test::Random& rng, int n, double lo, double hi) {
   return v;
 }
 
-/// The same chain with KDL joint inertia d[k] on the k-th movable joint (kdl.md §6: kdl_parser ignores
+/// The same chain with KDL joint inertia d[k] on the k-th movable joint (kdl_parser 1.14 ignores
 /// rotor inertia, so the joints are rebuilt).
 KDL::Chain withJointInertia(const KDL::Chain& chain, const std::vector<double>& d) {
   KDL::Chain out;
@@ -104,12 +104,13 @@ void crossCheck(const CrossCheckCase& c) {
   options.build.require_physical_inertia = c.physical;
   const Model<double> full = loadUrdfFile(path, options);
   if (!c.rotor_inertia.empty())
-    for (int b = 0; b < full.dof(); ++b) options.rotor_inertia[full.jointName(b)] = c.rotor_inertia[b];
+    for (BodyIndex b(0); b < full.dof(); ++b)
+      options.rotor_inertia[full.joint(full.jointOfBody(b)).name] = c.rotor_inertia[b];
   const Model<double> model = extractChain(loadUrdfFile(path, options), c.root, c.tip, options.build);
   const int n = model.dof();
   ASSERT_EQ(static_cast<int>(chain.getNrOfJoints()), n);
   const unsigned ns = chain.getNrOfSegments();
-  const int tip = model.linkIndex(c.tip);
+  const LinkIndex tip = model.linkIndex(c.tip);
   ASSERT_EQ(chain.getSegment(ns - 1).getName(), c.tip);
 
   const Vector3<double> gravity(0, 0, -9.81);
@@ -129,7 +130,7 @@ void crossCheck(const CrossCheckCase& c) {
     const KDL::JntArray kq = toKdl(q), kqd = toKdl(qd), kqdd = toKdl(qdd), ktau = toKdl(tau);
 
     // Forward kinematics: every segment tip = the URDF link of that name.
-    forwardKinematics(model, ws, q);
+    ASSERT_TRUE(test::isOk(forwardKinematics(model, ws, q)));
     for (unsigned s = 0; s < ns; ++s) {
       KDL::Frame f;
       ASSERT_GE(fk.JntToCart(kq, f, static_cast<int>(s) + 1), 0);
@@ -143,31 +144,31 @@ void crossCheck(const CrossCheckCase& c) {
     KDL::Wrenches no_wrench(ns, KDL::Wrench::Zero()), tool_wrench(ns, KDL::Wrench::Zero());
     tool_wrench[ns - 1] = KDL::Wrench(KDL::Vector(wrench.linear().x(), wrench.linear().y(), wrench.linear().z()),
                                       KDL::Vector(wrench.angular().x(), wrench.angular().y(), wrench.angular().z()));
-    const LinkWrenches<double> our_wrench = {LinkWrench<double>{tip, Frame::Link, wrench}};
+    const LinkWrenches<double> our_wrench = {LinkWrench<double>{tip, ReferenceFrame::Link, wrench}};
     KDL::JntArray ktau_out(n);
     VectorX<double> tau_ours(n);
     ASSERT_GE(id.CartToJnt(kq, kqd, kqdd, no_wrench, ktau_out), 0);
-    rnea(model, ws, q, qd, qdd, gravity, tau_ours);
+    ASSERT_TRUE(test::isOk(rnea(model, ws, q, qd, qdd, gravity, tau_ours)));
     rnea_diff.add(tau_ours, ktau_out.data);
     ASSERT_GE(id.CartToJnt(kq, kqd, kqdd, tool_wrench, ktau_out), 0);
-    rnea(model, ws, q, qd, qdd, gravity, our_wrench, tau_ours);
+    ASSERT_TRUE(test::isOk(rnea(model, ws, q, qd, qdd, gravity, our_wrench, tau_ours)));
     rnea_wrench_diff.add(tau_ours, ktau_out.data);
 
     // Mass matrix.
     KDL::JntSpaceInertiaMatrix kmass(n);
     ASSERT_GE(dyn.JntToMass(kq, kmass), 0);
     MatrixX<double> mass(n, n);
-    crba(model, ws, q, mass);
+    ASSERT_TRUE(test::isOk(crba(model, ws, q, mass)));
     mass_diff.add(mass, kmass.data);
 
     // Forward dynamics, free and with the tool wrench.
     KDL::JntArray kqdd_out(n);
     VectorX<double> qdd_ours(n);
     ASSERT_GE(fd.CartToJnt(kq, kqd, ktau, no_wrench, kqdd_out), 0);
-    aba(model, ws, q, qd, tau, gravity, qdd_ours);
+    ASSERT_TRUE(test::isOk(aba(model, ws, q, qd, tau, gravity, qdd_ours)));
     fd_diff.add(qdd_ours, kqdd_out.data);
     ASSERT_GE(fd.CartToJnt(kq, kqd, ktau, tool_wrench, kqdd_out), 0);
-    aba(model, ws, q, qd, tau, gravity, our_wrench, qdd_ours);
+    ASSERT_TRUE(test::isOk(aba(model, ws, q, qd, tau, gravity, our_wrench, qdd_ours)));
     fd_wrench_diff.add(qdd_ours, kqdd_out.data);
   }
 

@@ -8,7 +8,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "algorithm_test_helpers.hpp"
+#include "support/algorithm_test_helpers.hpp"
 #include "support/matrix_compare.hpp"
 #include "vereshchagin/model/random_model.hpp"
 
@@ -19,9 +19,9 @@ using ::testing::HasSubstr;
 
 bool sameModel(const Model<double>& a, const Model<double>& b) {
   if (a.linkCount() != b.linkCount() || a.dof() != b.dof() || a.jointCount() != b.jointCount()) return false;
-  for (int l = 0; l < a.linkCount(); ++l)
+  for (LinkIndex l(0); l < a.linkCount(); ++l)
     if (a.linkName(l) != b.linkName(l) || a.linkInertia(l).matrix() != b.linkInertia(l).matrix()) return false;
-  for (int j = 0; j < a.jointCount(); ++j) {
+  for (JointIndex j(0); j < a.jointCount(); ++j) {
     const auto &x = a.joint(j), &y = b.joint(j);
     if (x.name != y.name || x.type != y.type || x.parent != y.parent || x.axis != y.axis ||
         x.origin.rotation() != y.origin.rotation() || x.origin.translation() != y.origin.translation() ||
@@ -58,8 +58,8 @@ TEST(RandomModel, FloatAndDoubleDescribeTheSameRobot) {
   const Model<float> f = randomModel<float>(o, 77);
   ASSERT_EQ(d.dof(), f.dof());
   ASSERT_EQ(d.linkCount(), f.linkCount());
-  for (int b = 0; b < d.dof(); ++b) {
-    EXPECT_EQ(d.jointName(b), f.jointName(b));
+  for (BodyIndex b(0); b < d.dof(); ++b) {
+    EXPECT_EQ(d.joint(d.jointOfBody(b)).name, f.joint(f.jointOfBody(b)).name);
     EXPECT_MATRIX_NEAR(d.bodyInertia(b).matrix().cast<float>(), f.bodyInertia(b).matrix(), 1e-5);
     EXPECT_MATRIX_NEAR(d.treePlacement(b).motionMatrix().cast<float>(), f.treePlacement(b).motionMatrix(), 1e-5);
   }
@@ -71,14 +71,14 @@ TEST(RandomModel, ChainNamingAndTopology) {
   const Model<double> m = randomModel<double>(o, 3);
   ASSERT_EQ(m.linkCount(), 13);
   ASSERT_EQ(m.jointCount(), 12);
-  for (int l = 0; l < m.linkCount(); ++l) {
-    EXPECT_EQ(m.linkName(l), "link_" + std::to_string(l));  // a chain's model order is its numbering
+  for (LinkIndex l(0); l < m.linkCount(); ++l) {
+    EXPECT_EQ(m.linkName(l), "link_" + std::to_string(l.value()));  // a chain's model order is its numbering
     if (l > 0) {
-      EXPECT_EQ(m.parentLink(l), l - 1);
-      EXPECT_EQ(m.joint(m.parentJointOfLink(l)).name, "joint_" + std::to_string(l));
+      EXPECT_EQ(m.parentLink(l), LinkIndex(l - 1));
+      EXPECT_EQ(m.joint(m.jointOfLink(l)).name, "joint_" + std::to_string(l.value()));
     }
   }
-  EXPECT_EQ(m.tipLinks(), std::vector<int>{12});
+  EXPECT_EQ(m.tipLinks(), std::vector<LinkIndex>{LinkIndex(12)});
 }
 
 TEST(RandomModel, TreesBranch) {
@@ -88,10 +88,10 @@ TEST(RandomModel, TreesBranch) {
   const Model<double> m = randomModel<double>(o, 4);
   ASSERT_EQ(m.linkCount(), 31);
   std::vector<int> children(31, 0);
-  for (int l = 1; l < m.linkCount(); ++l) {
-    ++children[m.parentLink(l)];
+  for (LinkIndex l(1); l < m.linkCount(); ++l) {
+    ++children[static_cast<std::size_t>(m.parentLink(l).value())];
     // joint_k always has child link_k.
-    const JointDescription<double>& jd = m.joint(m.parentJointOfLink(l));
+    const JointDescription<double>& jd = m.joint(m.jointOfLink(l));
     EXPECT_EQ(jd.name, "joint_" + jd.child.substr(5));
   }
   EXPECT_GE(*std::max_element(children.begin(), children.end()), 3);
@@ -109,13 +109,13 @@ TEST(RandomModel, DrawsWhatTheOptionsPromise) {
   const Model<double> m = randomModel<double>(o, 8);
   ASSERT_EQ(m.linkCount(), 404);
   int fixed = 0, prismatic = 0, revolute = 0, continuous = 0, rotors = 0, general_axes = 0;
-  for (int l = 0; l < m.linkCount(); ++l) {
+  for (LinkIndex l(0); l < m.linkCount(); ++l) {
     const RigidBodyInertia<double>& inertia = m.linkInertia(l);
     if (m.linkName(l).rfind("tool_", 0) == 0) {
       EXPECT_TRUE(isMassless(inertia));
-      const std::vector<int> tips = m.tipLinks();
+      const std::vector<LinkIndex> tips = m.tipLinks();
       EXPECT_NE(std::find(tips.begin(), tips.end(), l), tips.end()) << m.linkName(l);
-      EXPECT_EQ(m.joint(m.parentJointOfLink(l)).type, JointType::Fixed);
+      EXPECT_EQ(m.joint(m.jointOfLink(l)).type, JointType::Fixed);
       continue;
     }
     EXPECT_TRUE(inertia.isPhysicallyValid()) << m.linkName(l);
@@ -123,7 +123,7 @@ TEST(RandomModel, DrawsWhatTheOptionsPromise) {
     EXPECT_LE(inertia.mass(), 5.0);
     EXPECT_LE(inertia.com().cwiseAbs().maxCoeff(), 0.2);
   }
-  for (int j = 0; j < m.jointCount(); ++j) {
+  for (JointIndex j(0); j < m.jointCount(); ++j) {
     const JointDescription<double>& jd = m.joint(j);
     const double offset = jd.origin.translation().norm();
     EXPECT_GE(offset, 0.1 - 1e-12) << jd.name;
@@ -167,10 +167,10 @@ TEST(RandomModel, OptionsSwitchFeaturesOff) {
   o.massive_root = false;
   const Model<double> m = randomModel<double>(o, 10);
   EXPECT_EQ(m.dof(), 50);
-  EXPECT_TRUE(isMassless(m.linkInertia(0)));
-  for (int b = 0; b < m.dof(); ++b) {
-    EXPECT_TRUE(isRotational(m.jointType(b)));
-    EXPECT_EQ(m.jointAxis(b), Eigen::Vector3d::UnitZ());
+  EXPECT_TRUE(isMassless(m.linkInertia(m.rootLink())));
+  for (BodyIndex b(0); b < m.dof(); ++b) {
+    EXPECT_TRUE(isRotational(m.bodyJointType(b)));
+    EXPECT_EQ(m.bodyJointAxis(b), Eigen::Vector3d::UnitZ());
     EXPECT_EQ(m.rotorInertia(b), 0.0);
   }
   o.links = 0;
@@ -188,18 +188,18 @@ TEST(RandomModel, TheSuiteRobotsCoverEveryFeature) {
     max_dof = std::max(max_dof, m.dof());
     trees += c.options.tree;
     std::vector<int> children(static_cast<std::size_t>(m.linkCount()), 0);
-    for (int l = 1; l < m.linkCount(); ++l) {
-      ++children[static_cast<std::size_t>(m.parentLink(l))];
-      const JointType t = m.joint(m.parentJointOfLink(l)).type;
+    for (LinkIndex l(1); l < m.linkCount(); ++l) {
+      ++children[static_cast<std::size_t>(m.parentLink(l).value())];
+      const JointType t = m.joint(m.jointOfLink(l)).type;
       const bool tool = m.linkName(l).rfind("tool_", 0) == 0;
       tools += tool;
-      if (t == JointType::Fixed && !tool) (m.linkBody(l) == kRootBody ? fixed_to_root : fixed_in_body) += 1;
+      if (t == JointType::Fixed && !tool) (m.bodyOfLink(l) == kRootBody ? fixed_to_root : fixed_in_body) += 1;
     }
     branching += *std::max_element(children.begin(), children.end()) >= 2;
-    for (int b = 0; b < m.dof(); ++b) {
-      prismatic += m.jointType(b) == JointType::Prismatic;
-      revolute += m.jointType(b) == JointType::Revolute;
-      continuous += m.jointType(b) == JointType::Continuous;
+    for (BodyIndex b(0); b < m.dof(); ++b) {
+      prismatic += m.bodyJointType(b) == JointType::Prismatic;
+      revolute += m.bodyJointType(b) == JointType::Revolute;
+      continuous += m.bodyJointType(b) == JointType::Continuous;
       rotors += m.rotorInertia(b) > 0;
     }
   }

@@ -1,12 +1,9 @@
 #pragma once
-// Shared helpers of the solver tests: the dense KKT oracle, random tasks, the KUKA LWR models, and a
-// type-erased solver (AnySolver) through which every test runs the three policies.
-//
-// Compile time: with GCC at -O2, `extern template` does not stop a translation unit from instantiating
-// the (in-class, hence inline) members of HybridDynamics it calls, which costs ~13 s per policy and
-// file. So HybridDynamics<double, Policy> is instantiated in exactly one file,
-// solver_instantiations.cpp, behind AnySolver's virtual functions; the test files never see the
-// solver's code. The oracle and the generators are compiled once, in solver_test_support.cpp.
+// Shared helpers of the solver, policy and diagnostics tests: the dense KKT oracle, random tasks, the
+// KUKA LWR models, and a type-erased solver (AnySolver) through which every test runs the three
+// policies. The oracle and the generators are compiled once (solver_test_support.cpp); the solver
+// itself comes from the precompiled instantiations (vereshchagin/precompiled.hpp), and AnySolver's
+// implementation is in solver_instantiations.cpp.
 
 #include <cstdint>
 #include <memory>
@@ -20,8 +17,8 @@
 
 #include "support/random.hpp"
 #include "support/robot_cases.hpp"
-#include "vereshchagin/vereshchagin.hpp"
-
+#include "support/status_assertions.hpp"
+#include "vereshchagin/precompiled.hpp"
 
 namespace vereshchagin::test {
 
@@ -45,7 +42,7 @@ struct Problem {
   AccelerationConstraints<double> constraints;
 };
 
-/// The dense ground truth (DESIGN.md §4): [M, Jcᵀ; Jc, 0] [q̈; ν] = [τ − C; b − Aᵀ(J̇q̇ of each row's kind
+/// The dense ground truth of Gauss's principle (docs/solver.md): [M, Jcᵀ; Jc, 0] [q̈; ν] = [τ − C; b − Aᵀ(J̇q̇ of each row's kind
 /// and frame)], solved by CompleteOrthogonalDecomposition (minimum-norm least squares).
 struct Oracle {
   Eigen::VectorXd qdd, nu, tau_constraint;
@@ -78,20 +75,20 @@ Problem randomState(const Model<double>& model, Random& rng, int wrench_count);
 
 /// One constraint set on `link` with `rows` directions: orthonormal columns of a random 6×6
 /// orthogonal matrix, or random unit columns; b uniform in [−b_scale, b_scale].
-AccelerationConstraint<double> randomConstraintSet(Random& rng, int link, int rows, Frame frame,
+AccelerationConstraint<double> randomConstraintSet(Random& rng, LinkIndex link, int rows, ReferenceFrame frame,
                                                    AccelerationKind kind, bool orthonormal, double b_scale = 3.0);
 
 /// Number of movable joints between the root and the link.
-int linkDepth(const Model<double>& model, int link);
+int linkDepth(const Model<double>& model, LinkIndex link);
 
 /// The frame/kind combinations, cycled by index (all six are used by every scenario).
-Frame frameOf(int index);
+ReferenceFrame frameOf(int index);
 AccelerationKind kindOf(int index);
 
 /// Links whose constraints a scenario uses.
 struct Scenario {
   std::string name;
-  std::vector<int> links;
+  std::vector<LinkIndex> links;
 };
 
 /// For a random chain: the tip, a tool rigidly attached to it (if any), an intermediate link, and
@@ -110,7 +107,7 @@ std::vector<RobotCase> randomTrees();
 
 // --- the KUKA LWR --------------------------------------------------------------------------------------
 
-/// KDL's kukaLWR kinematics (reference/kdl.md §5.1) without the 0.31 m base segment: root "base",
+/// KDL's kukaLWR kinematics (orocos_kdl models/kukaLWR_DHnew.cpp) without the 0.31 m base segment: root "base",
 /// links link_1 … link_7 (link frame = KDL's joint frame), joints joint_1 … joint_7 about z.
 /// kdl_inertias: KDL's exact (non-physical) inertia table, built with require_physical_inertia =
 /// false; otherwise solid cylinders of 2 kg at KDL's centres of mass (the values of
@@ -147,15 +144,15 @@ struct Errors {
 class AnySolver {
  public:
   virtual ~AnySolver() = default;
-  virtual SolveStatus compute(const ConstVectorRef<double>& q, const ConstVectorRef<double>& qd,
+  virtual Status compute(const ConstVectorRef<double>& q, const ConstVectorRef<double>& qd,
                               const ConstVectorRef<double>& tau, const Eigen::Vector3d& gravity,
                               const LinkWrenches<double>& wrenches,
                               const AccelerationConstraints<double>& constraints) noexcept = 0;
-  SolveStatus compute(const Problem& p) noexcept {
+  Status compute(const Problem& p) noexcept {
     return compute(p.q, p.qd, p.tau, p.gravity, p.wrenches, p.constraints);
   }
   virtual PolicyKind kind() const = 0;
-  virtual SolveStatus info() const = 0;
+  virtual Status info() const = 0;
   virtual int constraintRows() const = 0;
   virtual const Model<double>& model() const = 0;
   virtual const Eigen::VectorXd& jointAccelerations() const = 0;
@@ -164,14 +161,15 @@ class AnySolver {
   virtual const Eigen::VectorXd& unmet() const = 0;
   virtual const Eigen::VectorXd& jointArticulatedInertias() const = 0;
   virtual Force<double> constraintWrench(int set) const = 0;
-  virtual Motion<double> linkAcceleration(int link, Frame frame, AccelerationKind kind) const = 0;
+  virtual Motion<double> linkAcceleration(LinkIndex link, ReferenceFrame frame, AccelerationKind kind) const = 0;
   virtual Eigen::MatrixXd couplingMatrix() const = 0;
+  virtual const Workspace<double>& workspace() const = 0;
   virtual const Eigen::MatrixXd& couplingTerms() const = 0;
   virtual int internalToUserColumn(int c) const = 0;
   // The policy:
   virtual int rank() const = 0;
-  virtual CouplingStatus status() const = 0;
-  virtual Eigen::MatrixXd lostDirections() const = 0;  ///< internal column order
+  virtual CouplingStatus status() const = 0;  ///< the policy's info()
+  virtual Eigen::MatrixXd lostCombinations() const = 0;  ///< internal column order
   virtual void setThresholds(const CouplingThresholds<double>& t) = 0;
   virtual CouplingThresholds<double> thresholds() const = 0;
   /// The policy's own estimate of λ̃_min/λ̃_max: Svd its eigenvalues, LdltRankOne its scaled pivots,

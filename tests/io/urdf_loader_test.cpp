@@ -12,15 +12,16 @@
 
 #include <gtest/gtest.h>
 
-#include <vereshchagin/io/urdf.hpp>
-#include <vereshchagin/vereshchagin.hpp>
-
-#include "../support/matrix_compare.hpp"
-#include "../support/random.hpp"
+#include "support/matrix_compare.hpp"
+#include "support/random.hpp"
+#include "support/status_assertions.hpp"
+#include "vereshchagin/io/urdf.hpp"
+#include "vereshchagin/precompiled.hpp"
 
 namespace vereshchagin {
 namespace {
 
+using test::isOk;
 using test::Random;
 
 std::string robotPath(const std::string& file) { return std::string(VERESHCHAGIN_SOURCE_DIR) + "/robots/" + file; }
@@ -50,12 +51,12 @@ std::string errorOf(const std::function<void()>& load) {
 
 std::vector<std::string> linkNames(const Model<double>& m) {
   std::vector<std::string> names;
-  for (int l = 0; l < m.linkCount(); ++l) names.push_back(m.linkName(l));
+  for (LinkIndex l(0); l < m.linkCount(); ++l) names.push_back(m.linkName(l));
   return names;
 }
 std::vector<std::string> tipNames(const Model<double>& m) {
   std::vector<std::string> names;
-  for (int l : m.tipLinks()) names.push_back(m.linkName(l));
+  for (LinkIndex l : m.tipLinks()) names.push_back(m.linkName(l));
   return names;
 }
 
@@ -118,8 +119,8 @@ TEST(urdf_robots, EveryRobotLoadsWithTheExpectedStructure) {
     EXPECT_EQ(tipNames(m), r.tips);
     EXPECT_EQ(m.jointCount(), r.described_joints);
     EXPECT_NEAR(m.totalMass(), r.total_mass, 1e-12);
-    for (int b = 0; b < m.dof(); ++b) {
-      EXPECT_NEAR(m.jointAxis(b).norm(), 1.0, 1e-15);
+    for (BodyIndex b(0); b < m.dof(); ++b) {
+      EXPECT_NEAR(m.bodyJointAxis(b).norm(), 1.0, 1e-15);
       EXPECT_EQ(m.rotorInertia(b), 0.0);
     }
   }
@@ -144,7 +145,7 @@ TEST(urdf_robots, KdlLwrRejectsEachOfItsNegativeLinks) {
     const Model<double> kdl = loadUrdfFile(robotPath("kuka_lwr_kdl.urdf"), nonPhysical());
     const Model<double> good = loadUrdfFile(robotPath("kuka_lwr.urdf"));
     ModelBuilder<double> b;
-    for (int l = 0; l < good.linkCount(); ++l)
+    for (LinkIndex l(0); l < good.linkCount(); ++l)
       b.addLink(good.linkName(l), good.linkName(l) == link ? kdl.linkInertia(l) : good.linkInertia(l));
     for (const auto& j : good.jointDescriptions()) b.addJoint(j);
     try {
@@ -164,7 +165,7 @@ TEST(urdf_robots, RootLinkInertiaIsKept) {
   EXPECT_MATRIX_NEAR(base.com(), Vector3<double>(0, 0, 0.055), 0.0);
   EXPECT_MATRIX_NEAR(base.inertiaAboutCom().diagonal(), Vector3<double>(0.0044666666666666665, 0.0044666666666666665, 0.0049),
                      1e-16);
-  EXPECT_EQ(lwr.linkBody(lwr.rootLink()), kRootBody);
+  EXPECT_EQ(lwr.bodyOfLink(lwr.rootLink()), kRootBody);
 
   const Model<double> torso = loadUrdfFile(robotPath("torso_two_arms.urdf"));
   EXPECT_EQ(torso.linkInertia(torso.linkIndex("torso")).mass(), 15.0);
@@ -176,29 +177,40 @@ TEST(urdf_robots, RootLinkInertiaIsKept) {
 TEST(urdf_robots, MasslessLinksAndLimits) {
   const Model<double> lwr = loadUrdfFile(robotPath("kuka_lwr.urdf"));
   EXPECT_TRUE(isMassless(lwr.linkInertia(lwr.linkIndex("tool0"))));
-  EXPECT_EQ(lwr.jointType(0), JointType::Revolute);
-  EXPECT_EQ(lwr.jointLimits(0).lower, -2.9670597283903604);
-  EXPECT_EQ(lwr.jointLimits(0).upper, 2.9670597283903604);
-  EXPECT_EQ(lwr.jointLimits(0).effort, 176.0);
-  EXPECT_EQ(lwr.jointLimits(0).velocity, 1.92);
-  EXPECT_EQ(lwr.jointLimits(6).effort, 38.0);
+  const auto limitsOf = [](const Model<double>& m, BodyIndex b) -> const JointLimits<double>& {
+    return m.joint(m.jointOfBody(b)).limits;
+  };
+  EXPECT_EQ(lwr.bodyJointType(BodyIndex(0)), JointType::Revolute);
+  EXPECT_EQ(limitsOf(lwr, BodyIndex(0)).lower, -2.9670597283903604);
+  EXPECT_EQ(limitsOf(lwr, BodyIndex(0)).upper, 2.9670597283903604);
+  EXPECT_EQ(limitsOf(lwr, BodyIndex(0)).effort, 176.0);
+  EXPECT_EQ(limitsOf(lwr, BodyIndex(0)).velocity, 1.92);
+  EXPECT_EQ(limitsOf(lwr, BodyIndex(6)).effort, 38.0);
   EXPECT_EQ(lwr.joint(lwr.jointIndex("joint_tool0")).type, JointType::Fixed);
+  // A fixed joint moves no body: bodyOfJoint gives an invalid index (it used to throw), and the
+  // massless tool0 behind it belongs to link_7's body.
+  EXPECT_FALSE(lwr.bodyOfJoint(lwr.jointIndex("joint_tool0")).isValid());
+  EXPECT_EQ(lwr.jointOfLink(lwr.linkIndex("tool0")), lwr.jointIndex("joint_tool0"));
+  EXPECT_FALSE(lwr.jointOfLink(lwr.rootLink()).isValid());
 
   const Model<double> torso = loadUrdfFile(robotPath("torso_two_arms.urdf"));
-  const int forearm = torso.bodyOfJoint("left_forearm_joint");
-  EXPECT_EQ(torso.jointType(forearm), JointType::Prismatic);
-  EXPECT_MATRIX_NEAR(torso.jointAxis(forearm), Vector3<double>(0, 0, -1), 0.0);
-  EXPECT_EQ(torso.jointLimits(forearm).lower, 0.0);
-  EXPECT_EQ(torso.jointLimits(forearm).upper, 0.15);
+  const BodyIndex forearm = torso.bodyOfJoint(torso.jointIndex("left_forearm_joint"));
+  ASSERT_TRUE(forearm.isValid());
+  EXPECT_EQ(torso.jointOfBody(forearm), torso.jointIndex("left_forearm_joint"));
+  EXPECT_EQ(torso.bodyJointType(forearm), JointType::Prismatic);
+  EXPECT_MATRIX_NEAR(torso.bodyJointAxis(forearm), Vector3<double>(0, 0, -1), 0.0);
+  EXPECT_EQ(limitsOf(torso, forearm).lower, 0.0);
+  EXPECT_EQ(limitsOf(torso, forearm).upper, 0.15);
   // Non-axis-aligned axis, as written (already unit).
-  EXPECT_MATRIX_NEAR(torso.jointAxis(torso.bodyOfJoint("right_shoulder_joint")), Vector3<double>(0, -0.6, 0.8), 1e-16);
+  EXPECT_MATRIX_NEAR(torso.bodyJointAxis(torso.bodyOfJoint(torso.jointIndex("right_shoulder_joint"))),
+                     Vector3<double>(0, -0.6, 0.8), 1e-16);
 }
 
 TEST(urdf_robots, FixedHeadIsMergedIntoTheChestBodyAndStaysAddressable) {
   const Model<double> m = loadUrdfFile(robotPath("torso_two_arms.urdf"));
-  const int chest = m.bodyOfJoint("waist_joint");
-  const int head = m.linkIndex("head");
-  EXPECT_EQ(m.linkBody(head), chest);
+  const BodyIndex chest = m.bodyOfJoint(m.jointIndex("waist_joint"));
+  const LinkIndex head = m.linkIndex("head");
+  EXPECT_EQ(m.bodyOfLink(head), chest);
   EXPECT_EQ(m.bodyInertia(chest).mass(), 13.5);
   const RigidBodyInertia<double> expected =
       m.linkInertia(m.linkIndex("chest")) + m.linkInertia(head).transformed(m.linkPlacement(head));
@@ -231,14 +243,14 @@ TEST(urdf_robots, RotorInertiaMapIsApplied) {
   for (int i = 0; i < 7; ++i) o.rotor_inertia["joint_a" + std::to_string(i + 1)] = d[i];
   const Model<double> with = loadUrdfFile(robotPath("kuka_lwr.urdf"), o);
   const Model<double> without = loadUrdfFile(robotPath("kuka_lwr.urdf"));
-  for (int b = 0; b < 7; ++b) EXPECT_EQ(with.rotorInertia(b), d[b]);
+  for (BodyIndex b(0); b < 7; ++b) EXPECT_EQ(with.rotorInertia(b), d[b]);
 
   Random rng(11);
   const VectorX<double> q = randomVector(rng, 7, -2, 2);
   Workspace<double> ws_with(with), ws_without(without);
   MatrixX<double> m_with(7, 7), m_without(7, 7);
-  crba(with, ws_with, q, m_with);
-  crba(without, ws_without, q, m_without);
+  ASSERT_TRUE(isOk(crba(with, ws_with, q, m_with)));
+  ASSERT_TRUE(isOk(crba(without, ws_without, q, m_without)));
   const VectorX<double> diff = (m_with - m_without).diagonal();
   EXPECT_MATRIX_NEAR(diff, Eigen::Map<const VectorX<double>>(d.data(), 7), 1e-13);
 
@@ -246,7 +258,7 @@ TEST(urdf_robots, RotorInertiaMapIsApplied) {
   UrdfOptions one;
   one.rotor_inertia["joint_a4"] = 0.5;
   const Model<double> partial = loadUrdfFile(robotPath("kuka_lwr.urdf"), one);
-  for (int b = 0; b < 7; ++b) EXPECT_EQ(partial.rotorInertia(b), b == 3 ? 0.5 : 0.0);
+  for (BodyIndex b(0); b < 7; ++b) EXPECT_EQ(partial.rotorInertia(b), b == 3 ? 0.5 : 0.0);
 }
 
 TEST(urdf_robots, RotorInertiaMapRejectsUnknownFixedAndNegativeEntries) {
@@ -277,33 +289,33 @@ TEST(urdf_robots, RotorInertiaMapRejectsUnknownFixedAndNegativeEntries) {
 TEST(urdf_kinematics, KukaLwrStretchedUpAtZero) {
   const Model<double> m = loadUrdfFile(robotPath("kuka_lwr.urdf"));
   Workspace<double> ws(m);
-  forwardKinematics(m, ws, VectorX<double>::Zero(7));
+  ASSERT_TRUE(isOk(forwardKinematics(m, ws, VectorX<double>::Zero(7))));
   const Transform<double> tip = linkPose(m, ws, m.linkIndex("link_7"));
   EXPECT_MATRIX_NEAR(tip.translation(), Vector3<double>(0, 0, 0.31 + 0.4 + 0.39), 1e-7);  // 1.5707963 ≠ π/2
   EXPECT_NEAR(tip.translation().z(), 1.1, 1e-12);
   EXPECT_MATRIX_NEAR(tip.rotation(), Matrix3<double>::Identity(), 1e-7);
   const Transform<double> tool = linkPose(m, ws, m.linkIndex("tool0"));
   EXPECT_MATRIX_NEAR(tool.translation(), tip.translation(), 0.0);
-  EXPECT_EQ(m.linkBody(m.linkIndex("tool0")), m.linkBody(m.linkIndex("link_7")));
+  EXPECT_EQ(m.bodyOfLink(m.linkIndex("tool0")), m.bodyOfLink(m.linkIndex("link_7")));
 }
 
 TEST(urdf_kinematics, Ur5Tool0AtZeroAndUnderMotion) {
   const Model<double> m = loadUrdfFile(robotPath("ur5.urdf"));
   Workspace<double> ws(m);
-  forwardKinematics(m, ws, VectorX<double>::Zero(6));
-  const int tool0 = m.linkIndex("tool0");
+  ASSERT_TRUE(isOk(forwardKinematics(m, ws, VectorX<double>::Zero(6))));
+  const LinkIndex tool0 = m.linkIndex("tool0");
   const Transform<double> x = linkPose(m, ws, tool0);
   EXPECT_MATRIX_NEAR(x.translation(), Vector3<double>(0.81725, 0.19145, -0.005491), 1e-14);
   const double pi = 3.141592653589793;
   EXPECT_MATRIX_NEAR(x.rotation(), rotationRollPitchYaw(pi / 2, 0.0, pi), 1e-15);
   // tool0 sits behind a fixed joint: it belongs to wrist_3's body, at ee_fixed_joint's origin.
-  EXPECT_EQ(m.linkBody(tool0), m.bodyOfJoint("wrist_3_joint"));
+  EXPECT_EQ(m.bodyOfLink(tool0), m.bodyOfJoint(m.jointIndex("wrist_3_joint")));
   EXPECT_MATRIX_NEAR(m.linkPlacement(tool0).translation(), Vector3<double>(0, 0.0823, 0), 0.0);
   EXPECT_MATRIX_NEAR(m.linkPlacement(tool0).rotation(), rotationX(-pi / 2), 1e-15);
   Random rng(3);
   for (int k = 0; k < 5; ++k) {
     const VectorX<double> q = randomVector(rng, 6, -3, 3);
-    forwardKinematics(m, ws, q);
+    ASSERT_TRUE(isOk(forwardKinematics(m, ws, q)));
     const Transform<double> wrist = linkPose(m, ws, m.linkIndex("wrist_3_link"));
     const Transform<double> expected = wrist * Transform<double>(rotationX(-pi / 2), Vector3<double>(0, 0.0823, 0));
     EXPECT_MATRIX_NEAR(linkPose(m, ws, tool0).rotation(), expected.rotation(), 1e-15);
@@ -317,14 +329,14 @@ TEST(urdf_kinematics, Tool0IsAddressableForWrenchesAndJacobians) {
   Workspace<double> ws(m);
   const VectorX<double> q = (VectorX<double>(2) << 0.4, -0.9).finished();
   const VectorX<double> zero = VectorX<double>::Zero(2);
-  const int tool0 = m.linkIndex("tool0");
+  const LinkIndex tool0 = m.linkIndex("tool0");
   const Force<double> f(Vector3<double>(3.0, -2.0, 0.5), Vector3<double>(0.1, 0.2, -0.7));
   VectorX<double> tau(2);
-  const LinkWrenches<double> wrenches = {LinkWrench<double>{tool0, Frame::LinkBaseAligned, f}};
-  rnea(m, ws, q, zero, zero, Vector3<double>(Vector3<double>::Zero()), wrenches, tau);
+  const LinkWrenches<double> wrenches = {LinkWrench<double>{tool0, ReferenceFrame::BaseAligned, f}};
+  ASSERT_TRUE(isOk(rnea(m, ws, q, zero, zero, Vector3<double>(Vector3<double>::Zero()), wrenches, tau)));
   MatrixX<double> j(6, 2);
-  forwardKinematics(m, ws, q);
-  linkJacobian(m, ws, tool0, Frame::LinkBaseAligned, j);
+  ASSERT_TRUE(isOk(forwardKinematics(m, ws, q)));
+  ASSERT_TRUE(isOk(linkJacobian(m, ws, tool0, ReferenceFrame::BaseAligned, j)));
   EXPECT_MATRIX_NEAR(tau, VectorX<double>(-j.transpose() * f.toVector()), 1e-13);
   // The Jacobian's linear rows are those of the tool point (l1 c1 + l2 c12, l1 s1 + l2 s12).
   const double s1 = std::sin(q[0]), c1 = std::cos(q[0]), s12 = std::sin(q[0] + q[1]), c12 = std::cos(q[0] + q[1]);
@@ -354,13 +366,13 @@ TEST(urdf_planar, TwoLinkMatchesTheClosedForm) {
     const Eigen::Vector2d cqd(h * (2 * qd[0] * qd[1] + qd[1] * qd[1]), -h * qd[0] * qd[0]);
     const Eigen::Vector2d grav(1.75 * g * c1 + 0.4 * g * c12, 0.4 * g * c12);
     MatrixX<double> mass_ours(2, 2);
-    crba(m, ws, q, mass_ours);
+    ASSERT_TRUE(isOk(crba(m, ws, q, mass_ours)));
     EXPECT_MATRIX_NEAR(mass_ours, mass, 1e-14);
     VectorX<double> tau(2);
-    rnea(m, ws, q, qd, qdd, Vector3<double>(0, -g, 0), tau);
+    ASSERT_TRUE(isOk(rnea(m, ws, q, qd, qdd, Vector3<double>(0, -g, 0), tau)));
     EXPECT_MATRIX_NEAR(tau, Eigen::Vector2d(mass * qdd + cqd + grav), 1e-13);
     VectorX<double> qdd_aba(2);
-    aba(m, ws, q, qd, tau, Vector3<double>(0, -g, 0), qdd_aba);
+    ASSERT_TRUE(isOk(aba(m, ws, q, qd, tau, Vector3<double>(0, -g, 0), qdd_aba)));
     EXPECT_MATRIX_NEAR(qdd_aba, qdd, 1e-12);
   }
 }
@@ -398,10 +410,10 @@ TEST(urdf_planar, ThreeLinkMatchesTheClosedForm) {
     const Eigen::Vector3d grav(m1 * g * lc1 * c1 + m2 * g * (l1 * c1 + lc2 * c12) + m3 * g * (l1 * c1 + l2 * c12 + lc3 * c123),
                                m2 * g * lc2 * c12 + m3 * g * (l2 * c12 + lc3 * c123), m3 * g * lc3 * c123);
     MatrixX<double> mass_ours(3, 3);
-    crba(m, ws, q, mass_ours);
+    ASSERT_TRUE(isOk(crba(m, ws, q, mass_ours)));
     EXPECT_MATRIX_NEAR(mass_ours, mm, 1e-14);
     VectorX<double> tau(3);
-    rnea(m, ws, q, qd, qdd, Vector3<double>(0, -g, 0), tau);
+    ASSERT_TRUE(isOk(rnea(m, ws, q, qd, qdd, Vector3<double>(0, -g, 0), tau)));
     EXPECT_MATRIX_NEAR(tau, Eigen::Vector3d(mm * qdd + cqd + grav), 1e-13);
   }
 }
@@ -463,7 +475,7 @@ TEST(urdf_malformed, MasslessLeafLoadsWithRotorInertiaOrTheOptOut) {
   o.rotor_inertia["joint_1"] = 0.1;
   const Model<double> m = loadUrdfFile(path, o);
   EXPECT_EQ(m.dof(), 1);
-  EXPECT_EQ(m.rotorInertia(0), 0.1);
+  EXPECT_EQ(m.rotorInertia(BodyIndex(0)), 0.1);
   EXPECT_NO_THROW(loadUrdfFile(path, nonPhysical()));
 }
 
@@ -504,27 +516,29 @@ void expectSameModel(const Model<double>& a, const Model<double>& b) {
   ASSERT_EQ(a.linkCount(), b.linkCount());
   ASSERT_EQ(a.jointCount(), b.jointCount());
   ASSERT_EQ(a.dof(), b.dof());
-  for (int l = 0; l < a.linkCount(); ++l) {
+  for (LinkIndex l(0); l < a.linkCount(); ++l) {
     EXPECT_EQ(a.linkName(l), b.linkName(l));
-    EXPECT_EQ(a.linkBody(l), b.linkBody(l));
+    EXPECT_EQ(a.bodyOfLink(l), b.bodyOfLink(l));
     EXPECT_EQ(a.linkInertia(l).matrix(), b.linkInertia(l).matrix());
     EXPECT_EQ(a.linkPlacement(l).rotation(), b.linkPlacement(l).rotation());
     EXPECT_EQ(a.linkPlacement(l).translation(), b.linkPlacement(l).translation());
   }
-  for (int j = 0; j < a.jointCount(); ++j) {
+  for (JointIndex j(0); j < a.jointCount(); ++j) {
     EXPECT_EQ(a.joint(j).name, b.joint(j).name);
     EXPECT_EQ(a.joint(j).type, b.joint(j).type);
     EXPECT_EQ(a.joint(j).origin.rotation(), b.joint(j).origin.rotation());
     EXPECT_EQ(a.joint(j).origin.translation(), b.joint(j).origin.translation());
   }
-  for (int i = 0; i < a.dof(); ++i) {
+  for (BodyIndex i(0); i < a.dof(); ++i) {
     EXPECT_EQ(a.parent(i), b.parent(i));
-    EXPECT_EQ(a.jointAxis(i), b.jointAxis(i));
+    EXPECT_EQ(a.jointOfBody(i), b.jointOfBody(i));
+    EXPECT_EQ(a.linkOfBody(i), b.linkOfBody(i));
+    EXPECT_EQ(a.bodyJointAxis(i), b.bodyJointAxis(i));
     EXPECT_EQ(a.bodyInertia(i).matrix(), b.bodyInertia(i).matrix());
     EXPECT_EQ(a.treePlacement(i).rotation(), b.treePlacement(i).rotation());
     EXPECT_EQ(a.treePlacement(i).translation(), b.treePlacement(i).translation());
-    EXPECT_EQ(a.jointLimits(i).lower, b.jointLimits(i).lower);
-    EXPECT_EQ(a.jointLimits(i).upper, b.jointLimits(i).upper);
+    EXPECT_EQ(a.joint(a.jointOfBody(i)).limits.lower, b.joint(b.jointOfBody(i)).limits.lower);
+    EXPECT_EQ(a.joint(a.jointOfBody(i)).limits.upper, b.joint(b.jointOfBody(i)).limits.upper);
     EXPECT_EQ(a.rotorInertia(i), b.rotorInertia(i));
   }
 }
@@ -557,24 +571,25 @@ TEST(urdf_string, ErrorsNameTheStringSource) {
 
 TEST(urdf_conventions, MissingAxisDefaultsToX) {
   const Model<double> m = loadUrdfString(document("revolute", "0 0 0", ""));
-  EXPECT_MATRIX_NEAR(m.jointAxis(0), Vector3<double>(1, 0, 0), 0.0);
+  EXPECT_MATRIX_NEAR(m.bodyJointAxis(BodyIndex(0)), Vector3<double>(1, 0, 0), 0.0);
   const Model<double> p = loadUrdfString(document("prismatic", "0 0 0", ""));
-  EXPECT_EQ(p.jointType(0), JointType::Prismatic);
-  EXPECT_MATRIX_NEAR(p.jointAxis(0), Vector3<double>(1, 0, 0), 0.0);
+  EXPECT_EQ(p.bodyJointType(BodyIndex(0)), JointType::Prismatic);
+  EXPECT_MATRIX_NEAR(p.bodyJointAxis(BodyIndex(0)), Vector3<double>(1, 0, 0), 0.0);
 }
 
 TEST(urdf_conventions, AxisIsNormalised) {
   const Model<double> m = loadUrdfString(document("revolute", "0 0 0", R"(<axis xyz="0 3 4"/>)"));
-  EXPECT_MATRIX_NEAR(m.jointAxis(0), Vector3<double>(0, 0.6, 0.8), 1e-16);
+  EXPECT_MATRIX_NEAR(m.bodyJointAxis(BodyIndex(0)), Vector3<double>(0, 0.6, 0.8), 1e-16);
 }
 
 TEST(urdf_conventions, ContinuousJointHasNoPositionLimits) {
   const Model<double> m = loadUrdfString(document("continuous", "0 0 0", R"(<axis xyz="0 0 1"/>)"));
-  EXPECT_EQ(m.jointType(0), JointType::Continuous);
-  EXPECT_TRUE(std::isinf(m.jointLimits(0).lower) && m.jointLimits(0).lower < 0);
-  EXPECT_TRUE(std::isinf(m.jointLimits(0).upper) && m.jointLimits(0).upper > 0);
-  EXPECT_EQ(m.jointLimits(0).effort, 5.0);
-  EXPECT_EQ(m.jointLimits(0).velocity, 2.0);
+  EXPECT_EQ(m.bodyJointType(BodyIndex(0)), JointType::Continuous);
+  const JointLimits<double>& limits = m.joint(m.jointOfBody(BodyIndex(0))).limits;
+  EXPECT_TRUE(std::isinf(limits.lower) && limits.lower < 0);
+  EXPECT_TRUE(std::isinf(limits.upper) && limits.upper > 0);
+  EXPECT_EQ(limits.effort, 5.0);
+  EXPECT_EQ(limits.velocity, 2.0);
 }
 
 TEST(urdf_conventions, OriginIsChildPoseInParentWithRollPitchYaw) {
@@ -586,12 +601,12 @@ TEST(urdf_conventions, OriginIsChildPoseInParentWithRollPitchYaw) {
     std::snprintf(buf, sizeof(buf), "%.17g %.17g %.17g", rpy.x(), rpy.y(), rpy.z());
     SCOPED_TRACE(buf);
     const Model<double> m = loadUrdfString(document("revolute", buf, R"(<axis xyz="0 0 1"/>)"));
-    const Transform<double>& x = m.treePlacement(0);
+    const Transform<double>& x = m.treePlacement(BodyIndex(0));
     EXPECT_MATRIX_NEAR(x.rotation(), rotationRollPitchYaw(rpy.x(), rpy.y(), rpy.z()), 1e-15);
     EXPECT_MATRIX_NEAR(x.translation(), Vector3<double>(0.1, 0.2, 0.3), 0.0);
     // The child frame is the joint frame: at q the arm frame is origin · Rot(z, q).
     Workspace<double> ws(m);
-    forwardKinematics(m, ws, (VectorX<double>(1) << 0.7).finished());
+    ASSERT_TRUE(isOk(forwardKinematics(m, ws, (VectorX<double>(1) << 0.7).finished())));
     const Transform<double> pose = linkPose(m, ws, m.linkIndex("arm"));
     EXPECT_MATRIX_NEAR(pose.rotation(), Matrix3<double>(x.rotation() * rotationZ(0.7)), 1e-15);
     EXPECT_MATRIX_NEAR(pose.translation(), x.translation(), 0.0);
@@ -630,8 +645,8 @@ TEST(urdf_conventions, InertialRpyRotatesTheTensor) {
   EXPECT_MATRIX_NEAR(in.inertiaAboutCom(), Matrix3<double>(r * i_urdf * r.transpose()), 1e-16);
   EXPECT_EQ(in.inertiaAboutCom(), in.inertiaAboutCom().transpose());
   // The missing <origin> of the joint is the identity.
-  EXPECT_EQ(m.treePlacement(0).rotation(), Matrix3<double>::Identity());
-  EXPECT_EQ(m.treePlacement(0).translation(), Vector3<double>::Zero());
+  EXPECT_EQ(m.treePlacement(BodyIndex(0)).rotation(), Matrix3<double>::Identity());
+  EXPECT_EQ(m.treePlacement(BodyIndex(0)).translation(), Vector3<double>::Zero());
 }
 
 TEST(urdf_conventions, ChildrenTakeTheFileOrderOfTheirJointsNotTheAlphabet) {
@@ -650,8 +665,8 @@ TEST(urdf_conventions, ChildrenTakeTheFileOrderOfTheirJointsNotTheAlphabet) {
   const Model<double> m = loadUrdfString(xml);
   EXPECT_EQ(m.jointNames(), (std::vector<std::string>{"zzz", "mmm", "aaa"}));
   EXPECT_EQ(linkNames(m), (std::vector<std::string>{"base", "b", "c", "a"}));
-  EXPECT_EQ(m.parent(1), 0);
-  EXPECT_EQ(m.parent(2), kRootBody);
+  EXPECT_EQ(m.parent(BodyIndex(1)), BodyIndex(0));
+  EXPECT_EQ(m.parent(BodyIndex(2)), kRootBody);
 }
 
 TEST(urdf_conventions, IgnoredElementsDoNotChangeTheModel) {

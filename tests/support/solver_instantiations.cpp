@@ -1,15 +1,9 @@
-// The only translation unit of solver_tests that instantiates HybridDynamics for double (see the
-// comment of solver_test_support.hpp): AnySolver's implementation for the three policies.
+// AnySolver's implementation for the three policies (see solver_test_support.hpp). The solvers are the
+// precompiled ones (vereshchagin/precompiled.hpp).
 
-#include "solver_test_support.hpp"
+#include "support/solver_test_support.hpp"
 
 namespace vereshchagin {
-
-// Every member, so that a member no test calls still has to compile.
-template class HybridDynamics<double, Svd<double>>;
-template class HybridDynamics<double, LdltRankOne<double>>;
-template class HybridDynamics<double, Rrqr<double>>;
-
 namespace test {
 namespace {
 
@@ -22,7 +16,7 @@ class SolverImpl final : public AnySolver {
  public:
   SolverImpl(PolicyKind kind, const Model<double>& model, int rows) : kind_(kind), solver_(model, rows) {}
 
-  SolveStatus compute(const ConstVectorRef<double>& q, const ConstVectorRef<double>& qd,
+  Status compute(const ConstVectorRef<double>& q, const ConstVectorRef<double>& qd,
                       const ConstVectorRef<double>& tau, const Eigen::Vector3d& gravity,
                       const LinkWrenches<double>& wrenches,
                       const AccelerationConstraints<double>& constraints) noexcept override {
@@ -31,7 +25,7 @@ class SolverImpl final : public AnySolver {
     return solver_.compute(q, qd, tau, gravity, wrenches, constraints);
   }
   PolicyKind kind() const override { return kind_; }
-  SolveStatus info() const override { return solver_.info(); }
+  Status info() const override { return solver_.info(); }
   int constraintRows() const override { return solver_.constraintRows(); }
   const Model<double>& model() const override { return solver_.model(); }
   const Eigen::VectorXd& jointAccelerations() const override { return solver_.jointAccelerations(); }
@@ -40,17 +34,20 @@ class SolverImpl final : public AnySolver {
   const Eigen::VectorXd& unmet() const override { return solver_.unmet(); }
   const Eigen::VectorXd& jointArticulatedInertias() const override { return solver_.jointArticulatedInertias(); }
   Force<double> constraintWrench(int set) const override { return solver_.constraintWrench(set); }
-  Motion<double> linkAcceleration(int link, Frame frame, AccelerationKind kind) const override {
+  Motion<double> linkAcceleration(LinkIndex link, ReferenceFrame frame, AccelerationKind kind) const override {
     return solver_.linkAcceleration(link, frame, kind);
   }
   Eigen::MatrixXd couplingMatrix() const override { return solver_.couplingMatrix(); }
+  const Workspace<double>& workspace() const override { return solver_.workspace(); }
   const Eigen::MatrixXd& couplingTerms() const override { return solver_.couplingTerms(); }
   int internalToUserColumn(int c) const override { return solver_.internalToUserColumn(c); }
   int rank() const override { return solver_.constraintRows() > 0 ? solver_.policy().rank() : 0; }
   CouplingStatus status() const override {
-    return solver_.constraintRows() > 0 ? solver_.policy().status() : CouplingStatus::FullRank;
+    return solver_.constraintRows() > 0 ? solver_.policy().info() : CouplingStatus::FullRank;
   }
-  Eigen::MatrixXd lostDirections() const override { return solver_.policy().lostDirections(); }
+  Eigen::MatrixXd lostCombinations() const override {
+    return solver_.constraintRows() > 0 ? Eigen::MatrixXd(solver_.policy().lostCombinations()) : Eigen::MatrixXd(0, 0);
+  }
   void setThresholds(const CouplingThresholds<double>& t) override { solver_.policy().setThresholds(t); }
   CouplingThresholds<double> thresholds() const override { return solver_.policy().thresholds(); }
   double smallestOverLargestEstimate() const override { return estimate(solver_.policy()); }
@@ -97,10 +94,10 @@ SolverOutput outputOf(const AnySolver& solver, int sets) {
   out.coupling = solver.constraintRows() > 0 ? solver.couplingMatrix() : Eigen::MatrixXd(0, 0);
   for (int k = 0; k < sets; ++k) out.wrenches.push_back(solver.constraintWrench(k));
   const Model<double>& model = solver.model();
-  const Frame frames[] = {Frame::Base, Frame::Link, Frame::LinkBaseAligned};
+  const ReferenceFrame frames[] = {ReferenceFrame::Base, ReferenceFrame::Link, ReferenceFrame::BaseAligned};
   const AccelerationKind kinds[] = {AccelerationKind::Spatial, AccelerationKind::Classical};
-  for (int l = 0; l < model.linkCount(); ++l)
-    for (Frame f : frames)
+  for (LinkIndex l(0); l < model.linkCount(); ++l)
+    for (ReferenceFrame f : frames)
       for (AccelerationKind k : kinds) out.accelerations.push_back(solver.linkAcceleration(l, f, k));
   out.rank = solver.rank();
   out.status = solver.status();
@@ -109,7 +106,7 @@ SolverOutput outputOf(const AnySolver& solver, int sets) {
 
 SolverOutput solveWith(PolicyKind kind, const Model<double>& model, const Problem& problem) {
   const auto solver = makeSolver(kind, model, constraintRowCount(problem.constraints));
-  EXPECT_EQ(solver->compute(problem), SolveStatus::Success) << policyName(kind);
+  EXPECT_TRUE(isOk(solver->compute(problem))) << policyName(kind);
   return outputOf(*solver, static_cast<int>(problem.constraints.size()));
 }
 

@@ -1,6 +1,6 @@
 // The dense KKT oracle, random tasks and models, and the comparisons of solver_test_support.hpp.
 
-#include "solver_test_support.hpp"
+#include "support/solver_test_support.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -21,7 +21,7 @@ namespace vereshchagin::test {
 
 namespace {
 
-const Frame kFrames[] = {Frame::Base, Frame::Link, Frame::LinkBaseAligned};
+const ReferenceFrame kFrames[] = {ReferenceFrame::Base, ReferenceFrame::Link, ReferenceFrame::BaseAligned};
 const AccelerationKind kKinds[] = {AccelerationKind::Spatial, AccelerationKind::Classical};
 
 // --- the worst-error summary -------------------------------------------------------------------------
@@ -41,7 +41,7 @@ class ErrorSummary : public ::testing::Environment {
  public:
   void TearDown() override {
     if (errorLog().empty()) return;
-    std::printf("\n[solver_tests] worst relative errors (max |a - e| / max(1, |e|)) by category:\n");
+    std::printf("\nworst relative errors (max |a - e| / max(1, |e|)) by category:\n");
     for (const auto& [category, w] : errorLog())
       std::printf("  %-46s %9.2e  (%d records, largest scaled cond(L) %.1e)\n", category.c_str(), w.error, w.count,
                   w.condition);
@@ -71,7 +71,7 @@ double Errors::worst() const {
   return std::max({qdd, nu, tau_constraint, accelerations, coupling, unmet, rnea, wrenches});
 }
 
-Frame frameOf(int index) { return kFrames[index % 3]; }
+ReferenceFrame frameOf(int index) { return kFrames[index % 3]; }
 AccelerationKind kindOf(int index) { return kKinds[(index / 3) % 2]; }
 
 // --- the oracle ----------------------------------------------------------------------------------------
@@ -82,23 +82,25 @@ Oracle kktOracle(const Model<double>& model, const Problem& p) {
   Workspace<double> ws(model);
   Oracle o;
   o.mass.resize(n, n);
-  crba(model, ws, p.q, o.mass);
+  EXPECT_TRUE(isOk(crba(model, ws, p.q, o.mass)));
   Eigen::VectorXd bias_forces(n);
-  rnea(model, ws, p.q, p.qd, Eigen::VectorXd::Zero(n), p.gravity, p.wrenches, bias_forces);
+  EXPECT_TRUE(isOk(rnea(model, ws, p.q, p.qd, Eigen::VectorXd::Zero(n), p.gravity, p.wrenches, bias_forces)));
 
-  forwardKinematics(model, ws, p.q, p.qd);
+  EXPECT_TRUE(isOk(forwardKinematics(model, ws, p.q, p.qd)));
   o.jc.setZero(m, n);
   Eigen::VectorXd rhs_rows(m);
-  Matrix6X<double> jacobian(6, n);
+  Eigen::MatrixXd jacobian(6, n);
   int row = 0;
   for (const auto& set : p.constraints) {
-    linkJacobian(model, ws, set.link, set.frame, jacobian);
+    EXPECT_TRUE(isOk(linkJacobian(model, ws, set.link, set.frame, jacobian)));
     // linkJacobianDotTimesQd is the spatial bias for Base and Link, the classical one for LinkBaseAligned.
-    const Vector6<double> jdot_qd = linkJacobianDotTimesQd(model, ws, set.link, set.frame).toVector();
+    Motion<double> jdot_qd_motion;
+    EXPECT_TRUE(isOk(linkJacobianDotTimesQd(model, ws, set.link, set.frame, jdot_qd_motion)));
+    const Vector6<double> jdot_qd = jdot_qd_motion.toVector();
     const Motion<double> v = linkVelocity(model, ws, set.link, set.frame);
     const Eigen::Vector3d w_cross_v = v.angular().cross(v.linear());
     Vector6<double> spatial = jdot_qd;
-    if (set.frame == Frame::LinkBaseAligned) spatial.head<3>() -= w_cross_v;
+    if (set.frame == ReferenceFrame::BaseAligned) spatial.head<3>() -= w_cross_v;
     Vector6<double> bias = spatial;
     if (set.kind == AccelerationKind::Classical) bias.head<3>() += w_cross_v;
     for (int j = 0; j < set.directions.cols(); ++j, ++row) {
@@ -151,21 +153,21 @@ Problem randomState(const Model<double>& model, Random& rng, int wrench_count) {
   p.q.resize(n);
   p.qd.resize(n);
   p.tau.resize(n);
-  for (int i = 0; i < n; ++i) {
-    const bool prismatic = model.jointType(i) == JointType::Prismatic;
+  for (BodyIndex i(0); i < n; ++i) {
+    const bool prismatic = model.bodyJointType(i) == JointType::Prismatic;
     p.q[i] = prismatic ? rng.uniform(-0.4, 0.4) : rng.uniform(-3.0, 3.0);
     p.qd[i] = rng.uniform(-1.5, 1.5);
     p.tau[i] = rng.uniform(-10.0, 10.0);
   }
   for (int k = 0; k < wrench_count; ++k) {
-    const int link = std::min(model.linkCount() - 1, static_cast<int>(rng.uniform(0.0, 1.0) * model.linkCount()));
+    const LinkIndex link(std::min(model.linkCount() - 1, static_cast<int>(rng.uniform(0.0, 1.0) * model.linkCount())));
     const Eigen::Vector3d f = rng.vector3(-10.0, 10.0), t = rng.vector3(-3.0, 3.0);
     p.wrenches.push_back(LinkWrench<double>{link, kFrames[k % 3], Force<double>(f, t)});
   }
   return p;
 }
 
-AccelerationConstraint<double> randomConstraintSet(Random& rng, int link, int rows, Frame frame,
+AccelerationConstraint<double> randomConstraintSet(Random& rng, LinkIndex link, int rows, ReferenceFrame frame,
                                                    AccelerationKind kind, bool orthonormal, double b_scale) {
   AccelerationConstraint<double> set;
   set.link = link;
@@ -189,61 +191,61 @@ AccelerationConstraint<double> randomConstraintSet(Random& rng, int link, int ro
   return set;
 }
 
-int linkDepth(const Model<double>& model, int link) {
+int linkDepth(const Model<double>& model, LinkIndex link) {
   int depth = 0;
-  for (int b = model.linkBody(link); b != kRootBody; b = model.parent(b)) ++depth;
+  for (BodyIndex b = model.bodyOfLink(link); b != kRootBody; b = model.parent(b)) ++depth;
   return depth;
 }
 
 std::vector<Scenario> constraintScenarios(const Model<double>& model, bool tree) {
   std::vector<Scenario> out;
   // Links that are bodies' own frames, and the deepest of them.
-  int deepest = -1;
-  for (int l = 1; l < model.linkCount(); ++l)
-    if (model.linkBody(l) != kRootBody && (deepest < 0 || linkDepth(model, l) > linkDepth(model, deepest)))
+  LinkIndex deepest;
+  for (LinkIndex l(1); l < model.linkCount(); ++l)
+    if (model.bodyOfLink(l) != kRootBody && (!deepest.isValid() || linkDepth(model, l) > linkDepth(model, deepest)))
       deepest = l;
-  int tool = -1;
-  for (int l = 0; l < model.linkCount(); ++l)
-    if (model.linkName(l).rfind("tool_", 0) == 0 && model.linkBody(l) != kRootBody) {
+  LinkIndex tool;
+  for (LinkIndex l(0); l < model.linkCount(); ++l)
+    if (model.linkName(l).rfind("tool_", 0) == 0 && model.bodyOfLink(l) != kRootBody) {
       tool = l;
       break;
     }
   // An intermediate link: about half way up from the deepest link.
-  int middle = deepest;
+  LinkIndex middle = deepest;
   for (int steps = linkDepth(model, deepest) / 2; steps > 0 && middle > 0; --steps) {
-    const int body = model.parent(model.linkBody(middle));
+    const BodyIndex body = model.parent(model.bodyOfLink(middle));
     if (body == kRootBody) break;
-    middle = model.bodyLink(body);
+    middle = model.linkOfBody(body);
   }
   if (!tree) {
     out.push_back({"tip", {deepest}});
-    if (tool >= 0) out.push_back({"tool", {tool}});
+    if (tool.isValid()) out.push_back({"tool", {tool}});
     out.push_back({"intermediate", {middle}});
-    std::vector<int> several = {deepest, middle};
-    if (tool >= 0) several.push_back(tool);
+    std::vector<LinkIndex> several = {deepest, middle};
+    if (tool.isValid()) several.push_back(tool);
     out.push_back({"several", several});
     return out;
   }
   // Trees: tips on different branches (different children of their common ancestors).
-  std::vector<int> tips;
-  for (int t : model.tipLinks())
-    if (model.linkBody(t) != kRootBody && linkDepth(model, t) >= 2) tips.push_back(t);
-  std::sort(tips.begin(), tips.end(), [&](int a, int b) { return linkDepth(model, a) > linkDepth(model, b); });
-  std::vector<int> branches;
-  for (int t : tips) {
+  std::vector<LinkIndex> tips;
+  for (LinkIndex t : model.tipLinks())
+    if (model.bodyOfLink(t) != kRootBody && linkDepth(model, t) >= 2) tips.push_back(t);
+  std::sort(tips.begin(), tips.end(), [&](LinkIndex a, LinkIndex b) { return linkDepth(model, a) > linkDepth(model, b); });
+  std::vector<LinkIndex> branches;
+  for (LinkIndex t : tips) {
     bool distinct = true;
-    for (int o : branches)
-      if (model.isAncestorBody(model.linkBody(t), model.linkBody(o)) ||
-          model.isAncestorBody(model.linkBody(o), model.linkBody(t)))
+    for (LinkIndex o : branches)
+      if (model.isAncestorBody(model.bodyOfLink(t), model.bodyOfLink(o)) ||
+          model.isAncestorBody(model.bodyOfLink(o), model.bodyOfLink(t)))
         distinct = false;
     if (distinct) branches.push_back(t);
     if (branches.size() == 3) break;
   }
   out.push_back({"branches", branches});
-  std::vector<int> with_middle = branches;
+  std::vector<LinkIndex> with_middle = branches;
   with_middle.push_back(middle);
   out.push_back({"branches+intermediate", with_middle});
-  if (tool >= 0) out.push_back({"branches+tool", {branches.front(), tool}});
+  if (tool.isValid()) out.push_back({"branches+tool", {branches.front(), tool}});
   return out;
 }
 
@@ -253,7 +255,7 @@ bool randomFeasibleTask(const Model<double>& model, Random& rng, const Scenario&
     problem = randomState(model, rng, 4);
     int combination = first_frame + attempt;
     for (std::size_t k = 0; k < scenario.links.size(); ++k, ++combination) {
-      const int link = scenario.links[k];
+      const LinkIndex link = scenario.links[k];
       const int depth = linkDepth(model, link);
       if (depth == 0) continue;
       // Several sets share the joints above them: give each a share of the rows.
@@ -351,10 +353,10 @@ Model<double> kukaLwrFromUrdfOrBuilt() {
 std::vector<Motion<double>> allLinkAccelerations(const Model<double>& model, const Eigen::VectorXd& q,
                                                  const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) {
   Workspace<double> ws(model);
-  forwardKinematics(model, ws, q, qd, qdd);
+  EXPECT_TRUE(isOk(forwardKinematics(model, ws, q, qd, qdd)));
   std::vector<Motion<double>> out;
-  for (int l = 0; l < model.linkCount(); ++l)
-    for (Frame f : kFrames)
+  for (LinkIndex l(0); l < model.linkCount(); ++l)
+    for (ReferenceFrame f : kFrames)
       for (AccelerationKind k : kKinds) out.push_back(linkAcceleration(model, ws, l, f, k));
   return out;
 }
@@ -364,13 +366,13 @@ Eigen::VectorXd inverseDynamics(const Model<double>& model, const Eigen::VectorX
                                 const LinkWrenches<double>& wrenches) {
   Workspace<double> ws(model);
   Eigen::VectorXd tau(model.dof());
-  rnea(model, ws, q, qd, qdd, gravity, wrenches, tau);
+  EXPECT_TRUE(isOk(rnea(model, ws, q, qd, qdd, gravity, wrenches, tau)));
   return tau;
 }
 
 Eigen::VectorXd rowResiduals(const Model<double>& model, const Problem& problem, const Eigen::VectorXd& qdd) {
   Workspace<double> ws(model);
-  forwardKinematics(model, ws, problem.q, problem.qd, qdd);
+  EXPECT_TRUE(isOk(forwardKinematics(model, ws, problem.q, problem.qd, qdd)));
   Eigen::VectorXd r(constraintRowCount(problem.constraints));
   int row = 0;
   for (const auto& set : problem.constraints) {

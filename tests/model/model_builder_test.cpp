@@ -8,7 +8,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "algorithm_test_helpers.hpp"
+#include "support/algorithm_test_helpers.hpp"
 #include "support/matrix_compare.hpp"
 #include "support/random_spatial.hpp"
 
@@ -58,23 +58,24 @@ TEST(ModelBuilder, BuildsAChainWithNormalisedAxesAndPlacements) {
   ASSERT_EQ(m.dof(), 2);
   ASSERT_EQ(m.linkCount(), 3);
   EXPECT_EQ(m.rootLinkName(), "base");
-  EXPECT_EQ(m.parent(0), kRootBody);
-  EXPECT_EQ(m.parent(1), 0);
-  EXPECT_EQ(m.jointType(0), JointType::Revolute);
-  EXPECT_EQ(m.jointType(1), JointType::Prismatic);
-  EXPECT_MATRIX_NEAR(m.jointAxis(0), Eigen::Vector3d(0, 0, 1), 1e-15);
-  EXPECT_MATRIX_NEAR(m.jointAxis(1), Eigen::Vector3d(0.6, 0.8, 0), 1e-15);
+  const BodyIndex b0(0), b1(1);
+  EXPECT_EQ(m.parent(b0), kRootBody);
+  EXPECT_EQ(m.parent(b1), b0);
+  EXPECT_EQ(m.bodyJointType(b0), JointType::Revolute);
+  EXPECT_EQ(m.bodyJointType(b1), JointType::Prismatic);
+  EXPECT_MATRIX_NEAR(m.bodyJointAxis(b0), Eigen::Vector3d(0, 0, 1), 1e-15);
+  EXPECT_MATRIX_NEAR(m.bodyJointAxis(b1), Eigen::Vector3d(0.6, 0.8, 0), 1e-15);
   // Revolute: S = [0; axis]; prismatic: S = [axis; 0].
-  EXPECT_MATRIX_NEAR(m.motionSubspace(0).toVector(), (Vector6<double>() << 0, 0, 0, 0, 0, 1).finished(), 1e-15);
-  EXPECT_MATRIX_NEAR(m.motionSubspace(1).toVector(), (Vector6<double>() << 0.6, 0.8, 0, 0, 0, 0).finished(), 1e-15);
-  EXPECT_MATRIX_NEAR(m.treePlacement(1).translation(), Eigen::Vector3d(0.5, 0, 0), 0.0);
+  EXPECT_MATRIX_NEAR(m.motionSubspace(b0).toVector(), (Vector6<double>() << 0, 0, 0, 0, 0, 1).finished(), 1e-15);
+  EXPECT_MATRIX_NEAR(m.motionSubspace(b1).toVector(), (Vector6<double>() << 0.6, 0.8, 0, 0, 0, 0).finished(), 1e-15);
+  EXPECT_MATRIX_NEAR(m.treePlacement(b1).translation(), Eigen::Vector3d(0.5, 0, 0), 0.0);
   EXPECT_EQ(m.jointNames(), (std::vector<std::string>{"j1", "j2"}));
-  EXPECT_EQ(m.bodyOfJoint("j2"), 1);
-  EXPECT_EQ(m.bodyLink(1), m.linkIndex("l2"));
-  EXPECT_DOUBLE_EQ(m.bodyInertia(1).mass(), 3.0);
+  EXPECT_EQ(m.bodyOfJoint(m.jointIndex("j2")), b1);
+  EXPECT_EQ(m.linkOfBody(b1), m.linkIndex("l2"));
+  EXPECT_DOUBLE_EQ(m.bodyInertia(b1).mass(), 3.0);
   EXPECT_DOUBLE_EQ(m.totalMass(), 5.0);
-  EXPECT_EQ(m.tipLinks(), std::vector<int>{2});
-  EXPECT_STREQ(jointTypeName(m.jointType(1)), "prismatic");
+  EXPECT_EQ(m.tipLinks(), std::vector<LinkIndex>{LinkIndex(2)});
+  EXPECT_STREQ(jointTypeName(m.bodyJointType(b1)), "prismatic");
 }
 
 TEST(ModelBuilder, ModelOrderIsDepthFirstPreOrderWithChildrenInJointInsertionOrder) {
@@ -88,18 +89,18 @@ TEST(ModelBuilder, ModelOrderIsDepthFirstPreOrderWithChildrenInJointInsertionOrd
   b.addJoint("ja1", JointType::Revolute, "a", "a1", offset(0, 0.2, 0));
   const Model<double> m = b.build();
   std::vector<std::string> links;
-  for (int l = 0; l < m.linkCount(); ++l) links.push_back(m.linkName(l));
+  for (LinkIndex l(0); l < m.linkCount(); ++l) links.push_back(m.linkName(l));
   EXPECT_EQ(links, (std::vector<std::string>{"base", "b", "b1", "a", "a2", "a1"}));
   EXPECT_EQ(m.jointNames(), (std::vector<std::string>{"jb", "jb1", "ja", "ja2", "ja1"}));
-  std::vector<int> parents;
-  for (int i = 0; i < m.dof(); ++i) parents.push_back(m.parent(i));
-  EXPECT_EQ(parents, (std::vector<int>{kRootBody, 0, kRootBody, 2, 2}));
-  for (int l = 1; l < m.linkCount(); ++l) EXPECT_LT(m.parentLink(l), l) << m.linkName(l);
-  EXPECT_EQ(m.tipLinks(), (std::vector<int>{2, 4, 5}));
+  std::vector<BodyIndex> parents;
+  for (BodyIndex i(0); i < m.dof(); ++i) parents.push_back(m.parent(i));
+  EXPECT_EQ(parents, (std::vector<BodyIndex>{kRootBody, BodyIndex(0), kRootBody, BodyIndex(2), BodyIndex(2)}));
+  for (LinkIndex l(1); l < m.linkCount(); ++l) EXPECT_LT(m.parentLink(l), l) << m.linkName(l);
+  EXPECT_EQ(m.tipLinks(), (std::vector<LinkIndex>{LinkIndex(2), LinkIndex(4), LinkIndex(5)}));
   EXPECT_TRUE(m.isAncestorLink(m.linkIndex("a"), m.linkIndex("a1")));
   EXPECT_FALSE(m.isAncestorLink(m.linkIndex("b"), m.linkIndex("a1")));
-  EXPECT_TRUE(m.isAncestorBody(kRootBody, 4));
-  EXPECT_FALSE(m.isAncestorBody(0, 4));
+  EXPECT_TRUE(m.isAncestorBody(kRootBody, BodyIndex(4)));
+  EXPECT_FALSE(m.isAncestorBody(BodyIndex(0), BodyIndex(4)));
 }
 
 // --- fixed links ------------------------------------------------------------------------------------
@@ -127,28 +128,34 @@ TEST(ModelBuilder, FixedLinksAreMergedAndStayAddressable) {
   ASSERT_EQ(m.linkCount(), 6);
   ASSERT_EQ(m.jointCount(), 5);
   // The stand is fixed to the root: part of no body, and the first body's placement includes it.
-  EXPECT_EQ(m.linkBody(m.linkIndex("stand")), kRootBody);
-  EXPECT_TRUE(m.treePlacement(0).isApprox(o_stand * o1, 1e-14));
+  EXPECT_EQ(m.bodyOfLink(m.linkIndex("stand")), kRootBody);
+  const BodyIndex b0(0), b1(1);
+  EXPECT_TRUE(m.treePlacement(b0).isApprox(o_stand * o1, 1e-14));
   // tool0 is addressable: it belongs to l2's body, placed by both fixed joints.
-  const int tool = m.linkIndex("tool0");
-  EXPECT_EQ(m.linkBody(tool), 1);
-  EXPECT_EQ(m.linkBody(m.linkIndex("flange")), 1);
+  const LinkIndex tool = m.linkIndex("tool0");
+  EXPECT_EQ(m.bodyOfLink(tool), b1);
+  EXPECT_EQ(m.bodyOfLink(m.linkIndex("flange")), b1);
   EXPECT_TRUE(m.linkPlacement(tool).isApprox(o_flange * o_tool, 1e-14));
   EXPECT_TRUE(m.linkPlacement(m.linkIndex("l2")).isApprox(X(), 0.0));
-  EXPECT_EQ(m.tipLinks(), std::vector<int>{tool});
+  EXPECT_EQ(m.tipLinks(), std::vector<LinkIndex>{tool});
   // Body inertia = l2's inertia + the flange's transformed into l2's frame (tool0 is massless).
   const Inertia expected = i2 + i_flange.transformed(o_flange);
-  EXPECT_MATRIX_NEAR(m.bodyInertia(1).matrix(), expected.matrix(), 1e-13);
-  EXPECT_NEAR(m.bodyInertia(1).mass(), i2.mass() + i_flange.mass(), 1e-14);
-  EXPECT_MATRIX_NEAR(m.bodyInertia(0).matrix(), i1.matrix(), 1e-15);
+  EXPECT_MATRIX_NEAR(m.bodyInertia(b1).matrix(), expected.matrix(), 1e-13);
+  EXPECT_NEAR(m.bodyInertia(b1).mass(), i2.mass() + i_flange.mass(), 1e-14);
+  EXPECT_MATRIX_NEAR(m.bodyInertia(b0).matrix(), i1.matrix(), 1e-15);
   EXPECT_MATRIX_NEAR(m.linkInertia(m.linkIndex("flange")).matrix(), i_flange.matrix(), 0.0);
-  // Fixed joints have no coordinate.
-  EXPECT_THROW(m.bodyOfJoint("flange_joint"), ModelError);
-  try {
-    m.bodyOfJoint("stand_joint");
-  } catch (const ModelError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("'stand_joint'"));
+  // Fixed joints have no coordinate: bodyOfJoint gives an invalid index for them (it used to throw),
+  // while the movable joints map to their bodies. The fixed joints are still joints of the model.
+  for (const char* fixed : {"stand_joint", "flange_joint", "tool_joint"}) {
+    const JointIndex j = m.jointIndex(fixed);
+    EXPECT_EQ(m.joint(j).name, fixed);
+    EXPECT_EQ(m.joint(j).type, JointType::Fixed) << fixed;
+    EXPECT_FALSE(m.bodyOfJoint(j).isValid()) << fixed;
   }
+  EXPECT_EQ(m.jointOfLink(m.linkIndex("stand")), m.jointIndex("stand_joint"));
+  EXPECT_EQ(m.bodyOfJoint(m.jointIndex("j1")), b0);
+  EXPECT_EQ(m.bodyOfJoint(m.jointIndex("j2")), b1);
+  EXPECT_FALSE(m.jointOfLink(m.rootLink()).isValid());
   EXPECT_THAT([&] { m.linkIndex("no_such_link"); }, ::testing::ThrowsMessage<ModelError>(HasSubstr("'no_such_link'")));
   EXPECT_THAT([&] { m.jointIndex("no_such_joint"); },
               ::testing::ThrowsMessage<ModelError>(HasSubstr("'no_such_joint'")));
@@ -181,7 +188,7 @@ TEST(ModelEdit, ExtractChainKeepsThePathAndItsDynamics) {
   ASSERT_EQ(full.jointNames(), (std::vector<std::string>{"j1", "js1", "js2", "j2", "j3"}));
   const Model<double> chain = extractChain(full, "base", "tool");
   std::vector<std::string> links;
-  for (int l = 0; l < chain.linkCount(); ++l) links.push_back(chain.linkName(l));
+  for (LinkIndex l(0); l < chain.linkCount(); ++l) links.push_back(chain.linkName(l));
   EXPECT_EQ(links, (std::vector<std::string>{"base", "l1", "l2", "l3", "tool"}));
   EXPECT_EQ(chain.jointNames(), (std::vector<std::string>{"j1", "j2", "j3"}));
   ASSERT_EQ(chain.dof(), 3);
@@ -250,11 +257,11 @@ TEST(ModelEdit, ExtractSubtreeKeepsEverythingBelowTheRoot) {
   const Model<double> full = treeWithMasslessBranch(9);
   const Model<double> sub = extractSubtree(full, "l1");
   std::vector<std::string> links;
-  for (int l = 0; l < sub.linkCount(); ++l) links.push_back(sub.linkName(l));
+  for (LinkIndex l(0); l < sub.linkCount(); ++l) links.push_back(sub.linkName(l));
   EXPECT_EQ(links, (std::vector<std::string>{"l1", "s1", "s2", "l2", "sensor", "l3", "tool"}));
   EXPECT_EQ(sub.jointNames(), (std::vector<std::string>{"js1", "js2", "j2", "j3"}));
   EXPECT_EQ(sub.dof(), 4);
-  EXPECT_DOUBLE_EQ(sub.rotorInertia(1), 0.2);
+  EXPECT_DOUBLE_EQ(sub.rotorInertia(BodyIndex(1)), 0.2);
 }
 
 TEST(ModelEdit, ExtractChainNeedsAnAncestor) {
@@ -277,7 +284,7 @@ TEST(ModelEdit, WithRotorInertiasAddsExactlyDOnTheDiagonal) {
   Random rng(42);
   const Eigen::VectorXd d = rng.matrix(m.dof(), 1, 0.05, 0.5);
   const Model<double> md = withRotorInertias(m, d);
-  for (int b = 0; b < m.dof(); ++b) {
+  for (BodyIndex b(0); b < m.dof(); ++b) {
     EXPECT_EQ(m.rotorInertia(b), 0.0);
     EXPECT_EQ(md.rotorInertia(b), d[b]);
   }
@@ -452,7 +459,7 @@ TEST(ModelValidation, NonPhysicalInertiaIsRejectedUnlessAllowed) {
     EXPECT_THAT(buildError(b), AllOf(HasSubstr("'odd'"), HasSubstr(reason), HasSubstr("require_physical_inertia")));
     Model<double> m = b.build(BuildOptions{false});
     EXPECT_EQ(m.dof(), 3);
-    EXPECT_DOUBLE_EQ(m.bodyInertia(2).mass(), inertia.mass());
+    EXPECT_DOUBLE_EQ(m.bodyInertia(BodyIndex(2)).mass(), inertia.mass());
   }
 }
 

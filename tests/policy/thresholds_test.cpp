@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include "solver_test_support.hpp"
+#include "support/solver_test_support.hpp"
 #include "support/matrix_compare.hpp"
 
 namespace vereshchagin {
@@ -27,7 +27,7 @@ Problem nearlyParallelRows(const Model<double>& model, double delta) {
   p.tau = (Eigen::VectorXd(7) << 1.0, -2.0, 0.5, 1.0, 0.0, 0.3, -0.1).finished();
   AccelerationConstraint<double> set;
   set.link = model.linkIndex("link_7");
-  set.frame = Frame::LinkBaseAligned;
+  set.frame = ReferenceFrame::BaseAligned;
   set.kind = AccelerationKind::Spatial;
   set.directions = Matrix6X<double>::Zero(6, 3);
   set.directions(0, 0) = 1.0;
@@ -42,7 +42,7 @@ Problem nearlyParallelRows(const Model<double>& model, double delta) {
 /// λ̃_min/λ̃_max from the Svd policy (exact to full relative accuracy).
 double scaledRatio(const Model<double>& model, const Problem& p) {
   const auto solver = test::makeSolver(PolicyKind::Svd, model, 3);
-  EXPECT_EQ(solver->compute(p), SolveStatus::Success);
+  EXPECT_TRUE(test::isOk(solver->compute(p)));
   return solver->smallestOverLargestEstimate();
 }
 
@@ -71,13 +71,13 @@ TEST_P(ThresholdsTest, LostAndNearSingularThresholdsDecideRankAndStatus) {
     t.lost = lost;
     t.near_singular = near_singular;
     solver.setThresholds(t);
-    EXPECT_EQ(solver.compute(p.q, p.qd, p.tau, p.gravity, p.wrenches, p.constraints), SolveStatus::Success);
+    EXPECT_TRUE(test::isOk(solver.compute(p.q, p.qd, p.tau, p.gravity, p.wrenches, p.constraints)));
   };
 
   // Defaults.
   EXPECT_EQ(solver.thresholds().lost, 1e-11);
   EXPECT_EQ(solver.thresholds().near_singular, 1e-6);
-  ASSERT_EQ(solver.compute(p.q, p.qd, p.tau, p.gravity, p.wrenches, p.constraints), SolveStatus::Success);
+  ASSERT_TRUE(test::isOk(solver.compute(p.q, p.qd, p.tau, p.gravity, p.wrenches, p.constraints)));
   EXPECT_EQ(solver.rank(), 3);
   EXPECT_EQ(solver.status(), CouplingStatus::NearSingular);
   const double own = solver.smallestOverLargestEstimate();
@@ -94,10 +94,10 @@ TEST_P(ThresholdsTest, LostAndNearSingularThresholdsDecideRankAndStatus) {
   run(1e-8, 1e-6);
   EXPECT_EQ(solver.rank(), 2);
   EXPECT_EQ(solver.status(), CouplingStatus::Singular);
-  EXPECT_EQ(solver.lostDirections().cols(), 1);
+  EXPECT_EQ(solver.lostCombinations().cols(), 1);
   // The lost combination is (row 0 − row 1)/√2 to O(δ); the angular row and the mean of the two
   // linear rows are still met, and nothing blows up.
-  const Eigen::VectorXd lost = solver.lostDirections().col(0);
+  const Eigen::VectorXd lost = solver.lostCombinations().col(0);
   EXPECT_NEAR(std::abs(lost[0] - lost[1]) / std::sqrt(2.0), 1.0, 1e-3);
   EXPECT_NEAR(solver.unmet()[2], 0.0, 1e-9);
   EXPECT_NEAR(solver.unmet()[0] + solver.unmet()[1], 0.0, 1e-6);
@@ -117,13 +117,13 @@ TEST_P(ThresholdsTest, WellConditionedTaskIsFullRank) {
   ASSERT_GT(ratio, 1e-3);
   const auto solver_ptr = test::makeSolver(GetParam(), model, 3);
   test::AnySolver& solver = *solver_ptr;
-  ASSERT_EQ(solver.compute(p.q, p.qd, p.tau, p.gravity, p.wrenches, p.constraints), SolveStatus::Success);
+  ASSERT_TRUE(test::isOk(solver.compute(p.q, p.qd, p.tau, p.gravity, p.wrenches, p.constraints)));
   EXPECT_EQ(solver.rank(), 3);
   EXPECT_EQ(solver.status(), CouplingStatus::FullRank);
   CouplingThresholds<double> t;
   t.near_singular = 0.999;
   solver.setThresholds(t);
-  ASSERT_EQ(solver.compute(p.q, p.qd, p.tau, p.gravity, p.wrenches, p.constraints), SolveStatus::Success);
+  ASSERT_TRUE(test::isOk(solver.compute(p.q, p.qd, p.tau, p.gravity, p.wrenches, p.constraints)));
   EXPECT_EQ(solver.status(), CouplingStatus::NearSingular);
 }
 

@@ -12,12 +12,13 @@
 
 #include "support/random.hpp"
 #include "support/robot_cases.hpp"
-#include "vereshchagin/vereshchagin.hpp"
+#include "support/status_assertions.hpp"
+#include "vereshchagin/precompiled.hpp"
 
 namespace vereshchagin::test {
 
 using Model3 = Model<double>;
-using Jacobian = Matrix6X<double>;
+using Jacobian = Eigen::MatrixXd;
 
 inline Eigen::Vector3d standardGravity() { return Eigen::Vector3d(0.0, 0.0, -9.81); }
 
@@ -28,14 +29,14 @@ inline Eigen::VectorXd inverseDynamics(const Model3& model, const Eigen::VectorX
                                        const LinkWrenches<double>& wrenches = LinkWrenches<double>()) {
   Workspace<double> ws(model);
   Eigen::VectorXd tau(model.dof());
-  rnea(model, ws, q, qd, qdd, gravity, wrenches, tau);
+  EXPECT_TRUE(isOk(rnea(model, ws, q, qd, qdd, gravity, wrenches, tau)));
   return tau;
 }
 
 inline Eigen::MatrixXd massMatrix(const Model3& model, const Eigen::VectorXd& q) {
   Workspace<double> ws(model);
   Eigen::MatrixXd m(model.dof(), model.dof());
-  crba(model, ws, q, m);
+  EXPECT_TRUE(isOk(crba(model, ws, q, m)));
   return m;
 }
 
@@ -44,21 +45,21 @@ inline Eigen::VectorXd forwardDynamics(const Model3& model, const Eigen::VectorX
                                        const LinkWrenches<double>& wrenches = LinkWrenches<double>()) {
   Workspace<double> ws(model);
   Eigen::VectorXd qdd(model.dof());
-  aba(model, ws, q, qd, tau, gravity, wrenches, qdd);
+  EXPECT_TRUE(isOk(aba(model, ws, q, qd, tau, gravity, wrenches, qdd)));
   return qdd;
 }
 
-inline Jacobian jacobianAt(const Model3& model, const Eigen::VectorXd& q, int link, Frame frame) {
+inline Eigen::MatrixXd jacobianAt(const Model3& model, const Eigen::VectorXd& q, LinkIndex link, ReferenceFrame frame) {
   Workspace<double> ws(model);
-  forwardKinematics(model, ws, q);
-  Jacobian j(6, model.dof());
-  linkJacobian(model, ws, link, frame, j);
+  EXPECT_TRUE(isOk(forwardKinematics(model, ws, q)));
+  Eigen::MatrixXd j(6, model.dof());
+  EXPECT_TRUE(isOk(linkJacobian(model, ws, link, frame, j)));
   return j;
 }
 
-inline Transform<double> poseAt(const Model3& model, const Eigen::VectorXd& q, int link) {
+inline Transform<double> poseAt(const Model3& model, const Eigen::VectorXd& q, LinkIndex link) {
   Workspace<double> ws(model);
-  forwardKinematics(model, ws, q);
+  EXPECT_TRUE(isOk(forwardKinematics(model, ws, q)));
   return linkPose(model, ws, link);
 }
 
@@ -90,10 +91,10 @@ inline State randomState(const Model3& model, Random& rng) {
 /// `count` wrenches on links drawn from all links (root, bodies, fixed links, tools), cycling through
 /// the three frames so that each frame is used.
 inline LinkWrenches<double> randomWrenches(const Model3& model, Random& rng, int count, double scale = 10.0) {
-  const Frame frames[] = {Frame::Base, Frame::Link, Frame::LinkBaseAligned};
+  const ReferenceFrame frames[] = {ReferenceFrame::Base, ReferenceFrame::Link, ReferenceFrame::BaseAligned};
   LinkWrenches<double> w;
   for (int k = 0; k < count; ++k) {
-    const int link = static_cast<int>(rng.uniform(0.0, 1.0) * model.linkCount()) % model.linkCount();
+    const LinkIndex link(static_cast<int>(rng.uniform(0.0, 1.0) * model.linkCount()) % model.linkCount());
     const Eigen::Vector3d f = rng.vector3(-scale, scale), n = rng.vector3(-scale, scale);
     w.push_back(LinkWrench<double>{link, frames[k % 3], Force<double>(f, n)});
   }
