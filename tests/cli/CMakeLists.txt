@@ -135,6 +135,16 @@ cli_test(solve.kdl_vereshchagin_test ARGS solve robots/kuka_lwr_kdl.urdf - --all
          JSON "qdd.0 in 573.3893,573.3905" "qdd.6 in 1443.9170,1443.9200" "nu.0 in 669692.6,669694.0"
               "nu.3 in 573.9043,573.9054" "tau_constraint.1 in -5447.62,-5447.60" "singularity.rank = 4")
 
+# --- a deep chain: 100,000 links through info and solve with the default stack ----------------------
+# (the model builder used to recurse once per link and overflow the stack at about 65,000 links; the
+# report and the JSON writer used to be quadratic in the number of links).
+add_executable(vereshchagin_make_chain make_chain.cpp)
+vereshchagin_target_warnings(vereshchagin_make_chain)
+add_test(NAME cli.deep_chain_100000
+         COMMAND ${CMAKE_COMMAND} "-DMAKE_CHAIN=$<TARGET_FILE:vereshchagin_make_chain>"
+                 "-DCLI=$<TARGET_FILE:vereshchagin_cli>" -DLINKS=100000 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/deep_chain
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/deep_chain.cmake)
+
 # --- bad input: exit 2, one line on stderr naming the file and the field ---------------------------
 cli_bad_task(unknown_field "contraints: unknown field (did you mean 'constraints'?)")
 cli_bad_task(wrong_type "q: expected an array of numbers, got a string")

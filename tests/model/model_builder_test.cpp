@@ -469,6 +469,11 @@ TEST(ModelValidation, MasslessMovingSubtreeIsRejected) {
   b.addJoint("jg", JointType::Revolute, "l2", "ghost", offset(0.2, 0, 0));
   b.addJoint("jg_fixed", JointType::Fixed, "ghost", "ghost_tip", offset(0.2, 0, 0));
   EXPECT_THAT(buildError(b), AllOf(HasSubstr("'jg'"), HasSubstr("moves no mass")));
+  // Also when non-physical inertias are allowed: a joint that moves nothing makes M singular whatever
+  // the other inertias are (before, such a model loaded and ABA divided by D = 0).
+  BuildOptions lenient;
+  lenient.require_physical_inertia = false;
+  EXPECT_THAT(buildError(b, lenient), AllOf(HasSubstr("'jg'"), HasSubstr("moves no mass")));
   // A massless link below it on a further movable joint does not help either: both are named in turn.
   Builder c = twoLinkChain();
   c.addLink("ghost").addLink("ghost2");

@@ -1,8 +1,10 @@
 # The hybrid-dynamics solver with every policy, through test::AnySolver (support/): the dense KKT
 # oracle, trees, singular and infeasible tasks, KDL's reference numbers and a live KDL cross-check,
-# AutoDiff, reuse, hostile input and no allocation.
+# AutoDiff, reuse (bit for bit like a fresh solver), hostile input and no allocation.
 vereshchagin_add_test_executable(solver_tests KDL SOURCES
   oracle_test.cpp
+  reuse_test.cpp
+  hostile_input_test.cpp
   tree_test.cpp
   singular_test.cpp
   kdl_reference_test.cpp

@@ -39,6 +39,9 @@ class SolverImpl final : public AnySolver {
   }
   Eigen::MatrixXd couplingMatrix() const override { return solver_.couplingMatrix(); }
   const Workspace<double>& workspace() const override { return solver_.workspace(); }
+  SingularityReport<double> report(const AccelerationConstraints<double>& constraints) const override {
+    return singularityReport(solver_, constraints);
+  }
   const Eigen::MatrixXd& couplingTerms() const override { return solver_.couplingTerms(); }
   int internalToUserColumn(int c) const override { return solver_.internalToUserColumn(c); }
   int rank() const override { return solver_.constraintRows() > 0 ? solver_.policy().rank() : 0; }

@@ -350,6 +350,21 @@ Model<double> kukaLwrFromUrdfOrBuilt() {
 #endif
 }
 
+Model<double> torsoFromUrdfOrRandomTree() {
+#ifdef VERESHCHAGIN_HAVE_URDF
+  return loadUrdfFile(std::string(VERESHCHAGIN_SOURCE_DIR) + "/robots/torso_two_arms.urdf");
+#else
+  const RobotCase robot = randomTrees()[1];
+  return randomModel<double>(robot.options, robot.seed);
+#endif
+}
+
+std::vector<std::string> torsoConstraintLinks(const Model<double>& model) {
+  if (model.hasLink("left_tool0")) return {"left_tool0", "right_tool0", "chest", "left_tool0"};
+  const LinkIndex last(model.linkCount() - 1);
+  return {model.linkName(last), model.linkName(LinkIndex(last / 2)), model.linkName(LinkIndex(1)), model.linkName(last)};
+}
+
 std::vector<Motion<double>> allLinkAccelerations(const Model<double>& model, const Eigen::VectorXd& q,
                                                  const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) {
   Workspace<double> ws(model);

@@ -118,6 +118,11 @@ Model<double> kukaLwr(bool kdl_inertias, bool rotor);
 /// fixed massless tool0 at link_7 (the same kinematics and inertias).
 Model<double> kukaLwrFromUrdfOrBuilt();
 
+/// robots/torso_two_arms.urdf when the loader is built, else a random tree with tools; and the links a
+/// test on it constrains (the two tools and the chest, or three links of the random tree).
+Model<double> torsoFromUrdfOrRandomTree();
+std::vector<std::string> torsoConstraintLinks(const Model<double>& model);
+
 /// Every link's accelerations in the three frames, both kinds, from q̈ by forward kinematics.
 std::vector<Motion<double>> allLinkAccelerations(const Model<double>& model, const Eigen::VectorXd& q,
                                                  const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd);
@@ -164,6 +169,8 @@ class AnySolver {
   virtual Motion<double> linkAcceleration(LinkIndex link, ReferenceFrame frame, AccelerationKind kind) const = 0;
   virtual Eigen::MatrixXd couplingMatrix() const = 0;
   virtual const Workspace<double>& workspace() const = 0;
+  /// singularityReport(solver, constraints) (allocates).
+  virtual SingularityReport<double> report(const AccelerationConstraints<double>& constraints) const = 0;
   virtual const Eigen::MatrixXd& couplingTerms() const = 0;
   virtual int internalToUserColumn(int c) const = 0;
   // The policy:
