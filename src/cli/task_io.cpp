@@ -408,8 +408,12 @@ std::string resultToJson(const SolveResult& r) {
   for (const auto& w : r.constraint_wrenches)
     wrenches.push_back(Json{{"link", w.link}, {"frame", w.frame}, {"wrench", array(w.wrench)}});
   j["constraint_wrenches"] = std::move(wrenches);
+  // Appended to the ordered map's storage directly: its operator[] searches the keys linearly, which
+  // is quadratic in the number of links (link names are unique, so nothing is lost).
   Json accelerations = Json::object();
-  for (const auto& [link, a] : r.link_accelerations) accelerations[link] = array(a);
+  auto& entries = accelerations.get_ref<Json::object_t&>();
+  entries.reserve(r.link_accelerations.size());
+  for (const auto& [link, a] : r.link_accelerations) entries.emplace_back(link, array(a));
   j["link_accelerations"] = std::move(accelerations);
 
   const SolveResult::Singularity& s = r.singularity;

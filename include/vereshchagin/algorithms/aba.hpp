@@ -62,6 +62,15 @@ Motion<Scalar> baseAccelerationInBody(const Workspace<Scalar>& ws, BodyIndex i, 
   return Motion<Scalar>(-(ws.x_base[i].rotation().transpose() * gravity), Vector3<Scalar>::Zero());
 }
 
+/// After the inward sweep: every articulated inertia D is positive (the mass matrix is positive
+/// definite), or the body where it is not.
+template <typename Scalar>
+Status checkArticulatedInertias(const Model<Scalar>& model, const Workspace<Scalar>& ws) {
+  for (BodyIndex i(0); i < model.dof(); ++i)
+    if (!(ws.d[i] > Scalar(0)) || !isFiniteScalar(ws.d[i])) return Status::failure(InputError::IndefiniteMassMatrix, i);
+  return Status::success();
+}
+
 /// Turns the accelerations of articulatedOutwardStep into true ones (as forwardKinematics writes them).
 template <typename Scalar>
 void removeGravity(const Model<Scalar>& model, Workspace<Scalar>& ws, const Vector3<Scalar>& gravity) {
@@ -85,9 +94,12 @@ Status aba(const Model<Scalar>& model, Workspace<Scalar>& ws, const ConstVectorR
   detail::gatherExternalWrenches(model, ws, wrenches);
   for (BodyIndex i(0); i < model.dof(); ++i) detail::initArticulatedBody(model, ws, i);
   for (BodyIndex i(model.dof() - 1); i >= 0; --i) detail::articulatedInwardStep(model, ws, i, tau[i]);
+  s = detail::checkArticulatedInertias(model, ws);
+  if (!s.ok()) return s;
   const Motion<Scalar> a_base(-gravity, Vector3<Scalar>::Zero());
   for (BodyIndex i(0); i < model.dof(); ++i) qdd[i] = detail::articulatedOutwardStep(model, ws, i, a_base, Scalar(0));
   detail::removeGravity(model, ws, gravity);
+  if (!qdd.allFinite()) return Status::failure(InputError::NonFiniteResult);
   return s;
 }
 

@@ -27,6 +27,11 @@ enum class InputError : std::uint8_t {
   ConstraintRowCount,      ///< the constraint sets' rows do not add up to the solver's row count
   ConstraintShape,         ///< item = set: no rows, or b's length differs from the number of directions
   NonFiniteConstraint,     ///< item = set, row = row: a direction or b entry is NaN or infinite
+  /// item = body: its articulated inertia D is not positive, so the mass matrix is not positive
+  /// definite (only models built with non-physical inertias can get here); nothing is output.
+  IndefiniteMassMatrix,
+  /// The results overflowed (finite but extreme inputs); the outputs are not valid.
+  NonFiniteResult,
 };
 
 /// A short name for the error ("configuration size", ...).
@@ -49,6 +54,8 @@ inline const char* inputErrorName(InputError e) {
     case InputError::ConstraintRowCount: return "constraint row count";
     case InputError::ConstraintShape: return "constraint set shape";
     case InputError::NonFiniteConstraint: return "non-finite constraint";
+    case InputError::IndefiniteMassMatrix: return "mass matrix not positive definite (non-physical inertias?)";
+    case InputError::NonFiniteResult: return "non-finite result (overflow)";
   }
   return "?";
 }
@@ -87,6 +94,9 @@ inline std::string describe(const Status& s) {
       break;
     case InputError::NonFiniteWrench:
       if (s.item >= 0) add("wrench " + std::to_string(s.item));
+      break;
+    case InputError::IndefiniteMassMatrix:
+      if (s.item >= 0) add("body " + std::to_string(s.item));
       break;
     case InputError::LinkOutOfRange:
       if (s.item >= 0) add("entry " + std::to_string(s.item));

@@ -15,8 +15,10 @@ namespace vereshchagin {
 struct BuildOptions {
   /// Reject links whose inertia is not a physical rigid body (positive mass, positive-definite
   /// rotational inertia obeying the triangle inequality). Set false only to load models known to be
-  /// non-physical, e.g. KDL's KUKA LWR with negative inertias for cross-checks; finiteness is still
-  /// checked, and a non-physical model may have an indefinite mass matrix.
+  /// non-physical, e.g. KDL's KUKA LWR with negative inertias for cross-checks. Finiteness is still
+  /// checked, and every movable joint must still move some mass (or have a rotor inertia). A
+  /// non-physical model may have an indefinite mass matrix: the algorithms then report
+  /// InputError::IndefiniteMassMatrix instead of dividing by a non-positive articulated inertia.
   bool require_physical_inertia = true;
 };
 
@@ -112,7 +114,7 @@ Model<Scalar> ModelBuilder<Scalar>::build(const BuildOptions& options) const {
   checkValues(options);
   const std::vector<int> order = modelOrder(topology);
   Model<Scalar> m = fill(topology, order);
-  if (options.require_physical_inertia) checkEveryJointMovesMass(m);
+  checkEveryJointMovesMass(m);  // also for non-physical models: a joint moving nothing makes M singular
   return m;
 }
 

@@ -45,7 +45,9 @@ class HybridDynamics {
   HybridDynamics(const Model<Scalar>& model, int constraint_rows);
 
   /// Solves one instant. Allocates nothing and never throws; when an input is wrong it computes
-  /// nothing and the Status says which input (and which constraint set and row).
+  /// nothing and the Status says which input (and which constraint set and row). A model whose
+  /// inertias are not physical can make the mass matrix indefinite (IndefiniteMassMatrix), and
+  /// extreme inputs can overflow (NonFiniteResult): then the outputs are not valid.
   Status compute(const ConstVectorRef<Scalar>& q, const ConstVectorRef<Scalar>& qd, const ConstVectorRef<Scalar>& tau,
                  const Vector3<Scalar>& gravity, const LinkWrenches<Scalar>& wrenches,
                  const AccelerationConstraints<Scalar>& constraints) noexcept;
@@ -198,6 +200,8 @@ Status HybridDynamics<Scalar, Policy>::compute(const ConstVectorRef<Scalar>& q, 
   }
   for (BodyIndex i(0); i < n; ++i) detail::initArticulatedBody(model_, ws_, i);
   for (BodyIndex i(n - 1); i >= 0; --i) inwardStep(i, tau);
+  status_ = detail::checkArticulatedInertias(model_, ws_);
+  if (!status_.ok()) return status_;
   if (m_ > 0) solveAtBase(gravity);  // with no constraints this is exactly ABA
   outwardSweep(gravity);
   if (m_ > 0) {
@@ -207,6 +211,8 @@ Status HybridDynamics<Scalar, Policy>::compute(const ConstVectorRef<Scalar>& q, 
   } else {
     tau_constraint_.setZero();
   }
+  if (!qdd_.allFinite() || !nu_.allFinite() || !tau_constraint_.allFinite() || !unmet_.allFinite())
+    status_ = Status::failure(InputError::NonFiniteResult);
   return status_;
 }
 
