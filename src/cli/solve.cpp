@@ -140,12 +140,23 @@ SolveResult::Singularity singularityOf(const SingularityReport<double>& report, 
   return s;
 }
 
+/// A solve that failed although the task passed every check: the model or the numbers are the cause.
+[[noreturn]] void failSolve(const Status& status, const Problem& p, const Task& task, const std::string& urdf_path) {
+  if (status.error == vereshchagin::InputError::IndefiniteMassMatrix)
+    failInput(urdf_path, "",
+              "the mass matrix is not positive definite at this configuration (the articulated inertia of joint '" +
+                  p.model.joint(p.model.jointOfBody(BodyIndex(status.item))).name +
+                  "' is not positive): the inertias are not physical");
+  if (status.error == vereshchagin::InputError::NonFiniteResult)
+    failInput(task.source, "", "the results are not finite numbers: the task's values are too extreme to solve");
+  throw std::logic_error("the solver rejected a task that passed the command-line checks (" + describe(status) + ")");
+}
+
 template <typename Policy>
-void solveWith(const Problem& p, const Task& task, SolveResult& r) {
+void solveWith(const Problem& p, const Task& task, const std::string& urdf_path, SolveResult& r) {
   HybridDynamics<double, Policy> solver(p.model, constraintRowCount(p.constraints));
   const Status status = solver.compute(p.q, p.qd, p.tau, task.gravity, p.wrenches, p.constraints);
-  if (!status.ok())
-    throw std::logic_error("the solver rejected a task that passed the command-line checks (" + describe(status) + ")");
+  if (!status.ok()) failSolve(status, p, task, urdf_path);
   const Model<double>& model = p.model;
   r.joints = model.jointNames();
   r.qdd = solver.jointAccelerations();
@@ -180,9 +191,9 @@ SolveResult solveTask(const SolveOptions& options) {
   const PolicyKind policy = options.policy ? *options.policy : task.policy.value_or(PolicyKind::Svd);
   r.policy = policyKindName(policy);
   switch (policy) {
-    case PolicyKind::Svd: solveWith<Svd<double>>(p, task, r); break;
-    case PolicyKind::Ldlt: solveWith<LdltRankOne<double>>(p, task, r); break;
-    case PolicyKind::Rrqr: solveWith<Rrqr<double>>(p, task, r); break;
+    case PolicyKind::Svd: solveWith<Svd<double>>(p, task, options.urdf_path, r); break;
+    case PolicyKind::Ldlt: solveWith<LdltRankOne<double>>(p, task, options.urdf_path, r); break;
+    case PolicyKind::Rrqr: solveWith<Rrqr<double>>(p, task, options.urdf_path, r); break;
   }
   return r;
 }

@@ -14,9 +14,11 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <set>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include <console_bridge/console.h>
@@ -127,7 +129,52 @@ std::string joined(const std::vector<std::string>& messages) {
 struct ElementOrder {
   std::vector<std::string> links;
   std::vector<std::string> joints;
+  std::vector<std::pair<std::string, std::string>> joint_links;  ///< per joint: (parent, child) as written
 };
+
+/// The <parent link=".."/> or <child link=".."/> of a joint element ("" when absent: urdfdom reports it).
+std::string linkOf(const TiXmlElement& joint, const char* role) {
+  const TiXmlElement* e = joint.FirstChildElement(role);
+  const char* link = e != nullptr ? e->Attribute("link") : nullptr;
+  return link != nullptr ? std::string(link) : std::string();
+}
+
+/// Joints that close a loop (a joint whose parent is its child, or a cycle of joints) are rejected
+/// here, before urdfdom sees them: urdfdom builds its link tree from shared pointers, and a loop of
+/// them is never freed (it leaks the whole loop). Other topology errors are the model builder's.
+void checkNoLoops(const std::string& source, const ElementOrder& order) {
+  std::map<std::string, std::size_t> parent_joint;  // child link -> its first parent joint
+  for (std::size_t j = 0; j < order.joints.size(); ++j) {
+    const auto& [parent, child] = order.joint_links[j];
+    if (!parent.empty() && parent == child)
+      throw UrdfError(source, "joint '" + order.joints[j] + "' connects link '" + parent + "' to itself");
+    if (!child.empty()) parent_joint.emplace(child, j);
+  }
+  // Walk up from every link; a walk that meets a link of its own path has found a cycle.
+  std::map<std::string, int> state;  // 1: on the current path, 2: done (leads to a root)
+  for (const auto& start : parent_joint) {
+    std::vector<std::string> path;
+    std::string link = start.first;
+    while (state[link] == 0) {
+      state[link] = 1;
+      path.push_back(link);
+      auto up = parent_joint.find(link);
+      if (up == parent_joint.end()) break;
+      link = order.joint_links[up->second].first;
+      if (state[link] == 1) {
+        std::string names;
+        std::string l = link;
+        do {
+          const std::size_t j = parent_joint.at(l);
+          names += (names.empty() ? "'" : ", '") + order.joints[j] + "'";
+          l = order.joint_links[j].first;
+        } while (l != link);
+        throw UrdfError(source, "the joints " + names + " form a cycle: no link of it has a path to the root");
+      }
+    }
+    for (const auto& l : path) state[l] = 2;
+  }
+}
 
 /// Parses the document with TinyXML (the library urdfdom itself uses): throws on malformed XML with
 /// the position of the error, and returns the names of <robot>'s <link> and <joint> children in file
@@ -150,7 +197,10 @@ ElementOrder scanElementOrder(const std::string& source, const std::string& xml)
     if (name == nullptr) continue;  // urdfdom reports it
     const std::string tag = e->ValueStr();
     if (tag == "link") order.links.emplace_back(name);
-    if (tag == "joint") order.joints.emplace_back(name);
+    if (tag == "joint") {
+      order.joints.emplace_back(name);
+      order.joint_links.emplace_back(linkOf(*e, "parent"), linkOf(*e, "child"));
+    }
   }
   return order;
 }
@@ -221,6 +271,7 @@ JointDescription<double> toJointDescription(const std::string& source, const urd
 
 Model<double> buildModel(const std::string& source, const std::string& xml, const UrdfOptions& options) {
   const ElementOrder order = scanElementOrder(source, xml);
+  checkNoLoops(source, order);
   const ParseResult parsed = parseWithUrdfdom(xml);
   if (!parsed.model) {
     const std::string why = joined(parsed.errors);

@@ -164,5 +164,14 @@ cli_bad_task(invalid_json "invalid JSON at line 3, column 17")
 cli_bad_task(duplicate_key "q: given twice")
 cli_test(error.missing_task_file ARGS solve ${kuka} ${tasks}/no_such_task.json EXIT 2
          STDERR_HAS "${tasks}/no_such_task.json: cannot open" STDERR_ONE_LINE STDOUT_EMPTY)
+# Non-physical models the opt-out loads: a joint moving nothing is still refused, and an indefinite
+# mass matrix is reported (both used to print null instead of numbers).
+cli_test(error.nonphysical_joint_moving_nothing ARGS solve robots/malformed/massless_leaf.urdf ${tasks}/empty.json
+         --allow-nonphysical-inertia EXIT 2 STDERR_HAS "massless_leaf.urdf: " "joint 'joint_1' moves no mass"
+         STDERR_ONE_LINE STDOUT_EMPTY)
+cli_test(error.indefinite_mass_matrix ARGS solve tests/cli/robots/indefinite_two_link.urdf ${tasks}/empty.json
+         --allow-nonphysical-inertia EXIT 2
+         STDERR_HAS "indefinite_two_link.urdf: the mass matrix is not positive definite" "joint 'joint_2'"
+         STDERR_ONE_LINE STDOUT_EMPTY)
 cli_test(error.invalid_urdf ARGS solve robots/malformed/negative_mass.urdf ${tasks}/kuka_singular.json EXIT 2
          STDERR_HAS "robots/malformed/negative_mass.urdf: " "link_1" STDERR_ONE_LINE STDOUT_EMPTY)

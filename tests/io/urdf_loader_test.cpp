@@ -446,6 +446,8 @@ TEST(urdf_malformed, EveryFileProducesItsSpecificError) {
       {"revolute_no_limit.urdf", {"URDF parse error", "Joint [joint_1]", "limits"}},
       {"unknown_joint_type.urdf", {"URDF parse error", "Joint [joint_1]", "[hinge]"}},
       {"massless_leaf.urdf", {"joint 'joint_1' moves no mass"}},
+      {"self_loop.urdf", {"joint 'loop' connects link 'link_1' to itself"}},
+      {"joint_cycle.urdf", {"'joint_2'", "'joint_3'", "form a cycle"}},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.file);
@@ -469,14 +471,16 @@ TEST(urdf_malformed, ErrorsAreModelErrorsWithTheSourceSeparated) {
   }
 }
 
-TEST(urdf_malformed, MasslessLeafLoadsWithRotorInertiaOrTheOptOut) {
+TEST(urdf_malformed, MasslessLeafLoadsWithRotorInertiaOnly) {
   const std::string path = robotPath("malformed/massless_leaf.urdf");
   UrdfOptions o;
   o.rotor_inertia["joint_1"] = 0.1;
   const Model<double> m = loadUrdfFile(path, o);
   EXPECT_EQ(m.dof(), 1);
   EXPECT_EQ(m.rotorInertia(BodyIndex(0)), 0.1);
-  EXPECT_NO_THROW(loadUrdfFile(path, nonPhysical()));
+  // The non-physical opt-out does not make a joint that moves nothing acceptable: its mass matrix is
+  // singular whatever the inertias (before, it loaded and ABA returned NaN).
+  EXPECT_CONTAINS(errorOf([&] { loadUrdfFile(path, nonPhysical()); }), "moves no mass");
 }
 
 TEST(urdf_malformed, FileNotFoundNamesTheFile) {

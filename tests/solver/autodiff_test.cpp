@@ -1,18 +1,16 @@
-// HybridDynamics with Scalar = Eigen::AutoDiffScalar<Eigen::VectorXd> and the Rrqr policy (the only
-// translation unit of solver_tests that instantiates anything but double): d q̈ / d q through the whole
+// HybridDynamics with Scalar = Eigen::AutoDiffScalar<Eigen::VectorXd> (the only translation unit of
+// solver_tests that instantiates anything but double), for every policy: d q̈ / d q through the whole
 // solver equals central finite differences of the double solver, on a small well-conditioned chain
 // with m = 2 feasible rows (one spatial in the link frame on a fixed tool, one classical in
 // base-aligned axes). Worst relative difference seen: 1.3e-9 (h = 1e-6, relative to
 // max(1, |d q̈ / d q|)).
 //
-// Svd and LdltRankOne compile with this scalar but abort at run time on an Eigen assertion
-// (CwiseBinaryOp: aLhs.rows() == aRhs.rows()) in their addRankOne: their factors start as setZero(),
-// i.e. AutoDiff numbers with EMPTY derivative vectors, and compound expressions such as
-// c * factor(j, k) + s * row[k] (Svd's Givens rotation) or d_j + α p² (LdltRankOne's pivot update) add
-// an empty derivative expression to one of size n. AutoDiffScalar<VectorXd> only reconciles sizes
-// ("make_coherent") for plain operands, not inside nested expressions. Rrqr accumulates L with plain
-// += of products and never mixes the two. A fixed-size derivative type (AutoDiffScalar<Vector4d>)
-// has no empty vectors; it is not instantiated here to keep the compile time down.
+// Svd and LdltRankOne used to abort here on an Eigen assertion (CwiseBinaryOp: aLhs.rows() ==
+// aRhs.rows()): their factors start as setZero(), i.e. AutoDiff numbers with EMPTY derivative
+// vectors, and compound expressions such as c * factor(j, k) + s * row[k] or d_j + α p² add an empty
+// derivative expression to one of size n, which AutoDiffScalar<VectorXd> only reconciles for plain
+// operands. The policies now give their zero-initialised storage the stream's derivative size first
+// (matchDerivativeSize in spatial/autodiff.hpp; nothing for plain scalars).
 
 #include <cmath>
 
@@ -121,6 +119,12 @@ void checkDerivative(const char* policy_name) {
 
 TEST(AutoDiff, RrqrDerivativeOfJointAccelerationsMatchesFiniteDifferences) {
   checkDerivative<Rrqr<ADX>>("Rrqr");
+}
+
+TEST(AutoDiff, SvdDerivativeOfJointAccelerationsMatchesFiniteDifferences) { checkDerivative<Svd<ADX>>("Svd"); }
+
+TEST(AutoDiff, LdltRankOneDerivativeOfJointAccelerationsMatchesFiniteDifferences) {
+  checkDerivative<LdltRankOne<ADX>>("LdltRankOne");
 }
 
 }  // namespace

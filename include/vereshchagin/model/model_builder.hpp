@@ -308,16 +308,18 @@ Model<Scalar> ModelBuilder<Scalar>::fill(const Topology& t, const std::vector<in
   return m;
 }
 
-// A joint that moves no mass makes the mass matrix singular (D = 0 in the articulated sweep).
+// A joint that moves only massless links (zero inertia) makes the mass matrix singular at every
+// configuration (D = 0 in the articulated sweep). (Non-physical inertias that merely make it
+// indefinite somewhere are caught at run time: InputError::IndefiniteMassMatrix.)
 template <typename Scalar>
 void ModelBuilder<Scalar>::checkEveryJointMovesMass(const Model<Scalar>& m) {
-  std::vector<Scalar> subtree_mass(m.dof(), Scalar(0));
-  for (BodyIndex b(m.dof() - 1); b >= 0; --b) {
-    subtree_mass[b] += m.body_inertia_[b].mass();
-    if (m.parent_[b] != kRootBody) subtree_mass[m.parent_[b]] += subtree_mass[b];
-  }
+  std::vector<char> moves_inertia(m.dof(), 0);
+  for (LinkIndex l(0); l < m.linkCount(); ++l)
+    if (m.link_body_[l] != kRootBody && !isMassless(m.links_[l].inertia)) moves_inertia[m.link_body_[l]] = 1;
+  for (BodyIndex b(m.dof() - 1); b >= 0; --b)
+    if (moves_inertia[b] && m.parent_[b] != kRootBody) moves_inertia[m.parent_[b]] = 1;
   for (BodyIndex b(0); b < m.dof(); ++b)
-    if (!(subtree_mass[b] > Scalar(0)) && !(m.rotor_inertia_[b] > Scalar(0)))
+    if (!moves_inertia[b] && !(m.rotor_inertia_[b] > Scalar(0)))
       throw ModelError("joint '" + m.joint(m.jointOfBody(b)).name +
                        "' moves no mass (everything below it is massless and it has no rotor inertia), "
                        "so the mass matrix would be singular");

@@ -15,6 +15,7 @@
 
 #include <cassert>
 #include <cmath>
+#include <type_traits>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
@@ -62,7 +63,26 @@ class CouplingCore {
   }
   /// diag(L) += σ w² on the rows [begin, begin + w.size()).
   void addToDiagonal(const TermVector& w, const Scalar& sigma, int begin) {
+    noteDerivatives(sigma);
+    matchDerivativeSizes(diag_, like_);
     diag_.segment(begin, w.size()) += sigma * w.cwiseAbs2();
+  }
+  /// For AutoDiff scalars: remembers a value with the stream's derivative size, so that storage that
+  /// started as plain zeros can be given derivatives of that size (matchDerivativeSize) before it is
+  /// combined with the stream. Nothing for plain scalars.
+  void noteDerivatives(const Scalar& x) {
+    if constexpr (!std::is_arithmetic<Scalar>::value) {
+      matchDerivativeSize(like_, x);
+    } else {
+      (void)x;
+    }
+  }
+  /// Gives every shared matrix derivatives of the stream's size (AutoDiff; nothing for plain scalars).
+  void matchSharedDerivatives() {
+    matchDerivativeSizes(diag_, like_);
+    matchDerivativeSizes(scale_, like_);
+    matchDerivativeSizes(null_, like_);
+    matchDerivativeSizes(dense_, like_);
   }
   /// S = √diag(L). Unit scaling alone would normalise away a row whose mobility vanishes (its
   /// diagonal, the inverse effective mass along that row, tends to zero), so each row is also judged
@@ -84,6 +104,7 @@ class CouplingCore {
   void dampedSolve(const Vector& r, Vector& nu);
 
   CouplingThresholds<Scalar> thresholds_;
+  Scalar like_ = Scalar(0);  // AutoDiff: a zero with the stream's derivative size (noteDerivatives)
   int m_ = 0;
   int rank_ = 0;
   bool weak_row_ = false;

@@ -45,13 +45,16 @@ class LdltRankOne : public CouplingPolicyBase<LdltRankOne<ScalarT, MaxRowsT>, Sc
   /// L += σ w wᵀ on the rows [begin, begin + w.size()).
   void rankUpdate(const TermVector& w, const Scalar& sigma, int begin) {
     this->addToDiagonal(w, sigma, begin);
+    matchDerivativeSizes(pivots_, this->like_);  // AutoDiff only (see coupling_policy_base.hpp)
+    matchDerivativeSizes(lower_, this->like_);
     const int count = static_cast<int>(w.size());
     const int end = begin + count;
     z_.segment(begin, count) = w;
     // A pivot entry at rounding level of the update is treated as zero when its column holds nothing
     // yet; otherwise 1/p would fill the column with noise.
     // (Compared squared: |p| ≤ tiny ⇔ p² ≤ tiny², without a square root per joint.)
-    const Scalar tiny_factor = Scalar(count) * std::numeric_limits<Scalar>::epsilon();
+    Scalar tiny_factor = Scalar(count) * std::numeric_limits<Scalar>::epsilon();
+    matchDerivativeSize(tiny_factor, this->like_);
     const Scalar tiny_squared = tiny_factor * tiny_factor * z_.segment(begin, count).squaredNorm();
     Scalar alpha = sigma;
     for (int j = begin; j < end && alpha > Scalar(0); ++j) {
@@ -72,6 +75,9 @@ class LdltRankOne : public CouplingPolicyBase<LdltRankOne<ScalarT, MaxRowsT>, Sc
   /// Scaled pivots: rank, status and the lost combinations (the factor itself is already complete).
   void compute() {
     const int m = this->m_;
+    this->matchSharedDerivatives();
+    matchDerivativeSizes(pivots_, this->like_);
+    matchDerivativeSizes(lower_, this->like_);
     this->computeScaling();
     for (int j = 0; j < m; ++j) scaled_pivots_[j] = pivots_[j] / (this->scale_[j] * this->scale_[j]);
     this->classify(scaled_pivots_);

@@ -43,6 +43,7 @@ class Svd : public CouplingPolicyBase<Svd<ScalarT, MaxRowsT>, ScalarT, MaxRowsT>
   void rankUpdate(const TermVector& w, const Scalar& sigma, int begin) {
     using std::sqrt;
     this->addToDiagonal(w, sigma, begin);
+    matchDerivativeSizes(factor_, this->like_);  // AutoDiff only (see coupling_policy_base.hpp)
     const int count = static_cast<int>(w.size());
     const int end = begin + count;
     row_.segment(begin, count) = w * sqrt(sigma);
@@ -63,6 +64,8 @@ class Svd : public CouplingPolicyBase<Svd<ScalarT, MaxRowsT>, ScalarT, MaxRowsT>
   /// SVD of R S⁻¹: rank, status and the lost combinations.
   void compute() {
     const int m = this->m_;
+    this->matchSharedDerivatives();
+    matchDerivativeSizes(factor_, this->like_);
     this->computeScaling();
     scaled_ = factor_ * this->scale_.cwiseInverse().asDiagonal();
     svd_.compute(scaled_);

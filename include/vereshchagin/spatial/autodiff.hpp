@@ -3,7 +3,7 @@
 // Include this header before the others when differentiating: Eigen 3.4's AutoDiffScalar has no
 // isfinite / isinf / isnan, which model validation, the solver's input checks and Eigen's own
 // decompositions call unqualified. These overloads, found by argument-dependent lookup, test the
-// value part.
+// value part; matchDerivativeSize lets every coupling policy work with dynamic-size derivatives.
 
 #include <cmath>
 
@@ -21,5 +21,15 @@ bool isinf(const AutoDiffScalar<D>& x) {
 template <typename D>
 bool isnan(const AutoDiffScalar<D>& x) {
   return (std::isnan)(x.value());
+}
+/// vereshchagin::matchDerivativeSize for AutoDiff: an empty derivative vector (a constant made by
+/// setZero) becomes zeros of `like`'s size. The coupling policies call it on their zero-initialised
+/// factors before combining them with the stream's derivatives.
+template <typename D>
+void matchDerivativeSize(AutoDiffScalar<D>& x, const AutoDiffScalar<D>& like) {
+  if (x.derivatives().size() == 0 && like.derivatives().size() > 0) {
+    x.derivatives().resize(like.derivatives().size());
+    x.derivatives().setZero();
+  }
 }
 }  // namespace Eigen

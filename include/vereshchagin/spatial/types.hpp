@@ -1,6 +1,8 @@
 #pragma once
 // Fixed-size Eigen aliases used throughout vereshchagin (in our namespace, never in Eigen's).
 
+#include <type_traits>
+
 #include <Eigen/Core>
 
 namespace vereshchagin {
@@ -13,6 +15,22 @@ template <typename Scalar> using VectorX = Eigen::Matrix<Scalar, Eigen::Dynamic,
 template <typename Scalar> using MatrixX = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
 /// A 6×m matrix whose columns are spatial vectors ([linear; angular] rows).
 template <typename Scalar> using Matrix6X = Eigen::Matrix<Scalar, 6, Eigen::Dynamic>;
+
+/// Plain scalars carry no derivatives: nothing to match. spatial/autodiff.hpp overloads this for
+/// Eigen's AutoDiffScalar (found by argument-dependent lookup): a zero with an empty derivative
+/// vector gets zeros of `like`'s size, because dynamic-size AutoDiff cannot combine the two inside
+/// an expression.
+template <typename Scalar>
+void matchDerivativeSize(Scalar& /*x*/, const Scalar& /*like*/) {}
+
+/// matchDerivativeSize for every entry of a matrix (nothing at all for arithmetic scalars).
+template <typename Derived, typename Scalar>
+void matchDerivativeSizes(Eigen::DenseBase<Derived>& m, const Scalar& like) {
+  if constexpr (!std::is_arithmetic<Scalar>::value) {
+    for (Eigen::Index j = 0; j < m.cols(); ++j)
+      for (Eigen::Index i = 0; i < m.rows(); ++i) matchDerivativeSize(m.coeffRef(i, j), like);
+  }
+}
 
 /// The skew-symmetric matrix [v]× with [v]× u = v × u.
 template <typename Scalar>
