@@ -18,6 +18,7 @@ option(VERESHCHAGIN_BUILD_PRECOMPILED "Build and install vereshchagin::precompil
 # A sanitizer build (the `sanitize` preset sets the flags): tests that link uninstrumented third-party
 # libraries (KDL) are skipped with a message.
 option(VERESHCHAGIN_SANITIZE "This is a sanitizer build" OFF)
+option(VERESHCHAGIN_BUILD_FUZZERS "Build the libFuzzer programs of tests/fuzz (clang; the fuzz preset)" OFF)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -64,4 +65,7 @@ if(VERESHCHAGIN_BUILD_TESTS)
 endif()
 if(VERESHCHAGIN_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
+endif()
+if(VERESHCHAGIN_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -44,19 +44,26 @@ if(VERESHCHAGIN_BUILD_CLI)
   # The command-line program. `solve` and `info` need the URDF loader; `solve` reads and writes JSON
   # with nlohmann-json (the only code of the project that touches JSON). Without URDF support the
   # program keeps `demo` (then the spatial-algebra example), `spatial`, --help and --version.
-  add_executable(vereshchagin_cli cli/main.cpp cli/demo.cpp)
-  set_target_properties(vereshchagin_cli PROPERTIES OUTPUT_NAME vereshchagin)
+  # The commands live in vereshchagin_cli_commands (the fuzzers link it too); main.cpp is the program.
+  add_library(vereshchagin_cli_commands STATIC cli/demo.cpp)
+  target_include_directories(vereshchagin_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
   # The solver and its report for double come precompiled (the CLI includes vereshchagin/precompiled.hpp).
-  target_link_libraries(vereshchagin_cli PRIVATE vereshchagin::vereshchagin vereshchagin::precompiled)
+  target_link_libraries(vereshchagin_cli_commands PUBLIC vereshchagin::vereshchagin vereshchagin::precompiled)
   if(TARGET vereshchagin::urdf)
     find_package(nlohmann_json 3 REQUIRED)
-    target_sources(vereshchagin_cli PRIVATE cli/robot.cpp cli/solve.cpp cli/task_io.cpp cli/text_report.cpp cli/info.cpp)
-    target_link_libraries(vereshchagin_cli PRIVATE vereshchagin::urdf nlohmann_json::nlohmann_json)
-    target_compile_definitions(vereshchagin_cli PRIVATE VERESHCHAGIN_HAVE_URDF=1
-      VERESHCHAGIN_SOURCE_ROBOTS="${PROJECT_SOURCE_DIR}/robots"
-      VERESHCHAGIN_INSTALLED_ROBOTS="${CMAKE_INSTALL_FULL_DATADIR}/vereshchagin/robots")
+    target_sources(vereshchagin_cli_commands PRIVATE cli/robot.cpp cli/solve.cpp cli/task_io.cpp cli/text_report.cpp
+                                                     cli/info.cpp)
+    target_link_libraries(vereshchagin_cli_commands PUBLIC vereshchagin::urdf PRIVATE nlohmann_json::nlohmann_json)
+    target_compile_definitions(vereshchagin_cli_commands PUBLIC VERESHCHAGIN_HAVE_URDF=1
+      PRIVATE VERESHCHAGIN_SOURCE_ROBOTS="${PROJECT_SOURCE_DIR}/robots"
+              VERESHCHAGIN_INSTALLED_ROBOTS="${CMAKE_INSTALL_FULL_DATADIR}/vereshchagin/robots")
     install(DIRECTORY ${PROJECT_SOURCE_DIR}/robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/vereshchagin/robots)
   endif()
+  vereshchagin_target_warnings(vereshchagin_cli_commands)
+
+  add_executable(vereshchagin_cli cli/main.cpp)
+  set_target_properties(vereshchagin_cli PROPERTIES OUTPUT_NAME vereshchagin)
+  target_link_libraries(vereshchagin_cli PRIVATE vereshchagin_cli_commands)
   vereshchagin_target_warnings(vereshchagin_cli)
   install(TARGETS vereshchagin_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

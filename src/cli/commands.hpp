@@ -6,6 +6,7 @@
 #include <string>
 
 #include "task.hpp"
+#include "vereshchagin/model/model.hpp"
 
 namespace vereshchagin::cli {
 
@@ -20,6 +21,10 @@ struct SolveOptions {
 
 /// Loads the robot, reads the task, checks it against the robot and solves it (throws InputError).
 SolveResult solveTask(const SolveOptions& options);
+
+/// The same for a task already read and a robot already loaded (`full`, from options.urdf_path,
+/// which names it in messages). The task fuzzer (tests/fuzz/) calls this.
+SolveResult solveTask(const Task& task, const Model<double>& full, const SolveOptions& options);
 
 int solveCommand(const SolveOptions& options);
 int infoCommand(const std::string& urdf_path, bool allow_nonphysical_inertia);

@@ -177,6 +177,10 @@ void solveWith(const Problem& p, const Task& task, const std::string& urdf_path,
 SolveResult solveTask(const SolveOptions& options) {
   const Task task = readTaskFile(options.task_path);
   const Model<double> full = loadRobot(options.urdf_path, options.allow_nonphysical_inertia);
+  return solveTask(task, full, options);
+}
+
+SolveResult solveTask(const Task& task, const Model<double>& full, const SolveOptions& options) {
   const Problem p = resolveProblem(task, options, full);
 
   SolveResult r;
