@@ -19,6 +19,9 @@ option(VERESHCHAGIN_BUILD_PRECOMPILED "Build and install vereshchagin::precompil
 # libraries (KDL) are skipped with a message.
 option(VERESHCHAGIN_SANITIZE "This is a sanitizer build" OFF)
 option(VERESHCHAGIN_BUILD_FUZZERS "Build the libFuzzer programs of tests/fuzz (clang; the fuzz preset)" OFF)
+# --- Python module (src/python, docs/python.md): skipped with a message when pybind11 or numpy is missing.
+option(VERESHCHAGIN_BUILD_PYTHON "Build the Python module (pybind11, and an interpreter with numpy)" ${VERESHCHAGIN_TOP_LEVEL})
+# --- end Python module
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -49,6 +52,12 @@ set(VERESHCHAGIN_PRECOMPILED_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/precompiled/rrqr.cpp)
 
 add_subdirectory(src)
+# --- Python module (before tests/, which read VERESHCHAGIN_PYTHON_MODULE)
+set(VERESHCHAGIN_PYTHON_MODULE OFF)
+if(VERESHCHAGIN_BUILD_PYTHON)
+  add_subdirectory(src/python)
+endif()
+# --- end Python module
 
 configure_package_config_file(cmake/vereshchaginConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/vereshchaginConfig.cmake

@@ -63,6 +63,7 @@ if(VERESHCHAGIN_WITH_URDF)
   add_subdirectory(diagnostics)  # singularity report, rank agreement
   add_subdirectory(io)           # URDF loading, robots/, KDL cross-checks
   add_subdirectory(cli)          # the vereshchagin program end to end (tests/cli/tasks)
+  add_subdirectory(python)       # the Python module (pytest under ctest; skipped when it is not built)
   if(NOT VERESHCHAGIN_BUILD_FUZZERS)
     add_subdirectory(fuzz)       # the fuzz targets replayed over their seeds and regressions
   endif()
