@@ -12,7 +12,12 @@
 # package config breaks configuration here): the KDL chains are built from our models in code.
 
 find_package(benchmark REQUIRED)
-find_package(orocos_kdl QUIET)
+# Off in the bench-native preset: Debian's KDL is built for the baseline ISA, and its classes inlined into
+# -march=native code crash (ChainHdSolver_Vereshchagin's destructor frees a bad pointer).
+option(VERESHCHAGIN_BENCH_WITH_KDL "Compile the KDL rows into the benchmarks when orocos_kdl is found" ON)
+if(VERESHCHAGIN_BENCH_WITH_KDL)
+  find_package(orocos_kdl QUIET)
+endif()
 if(orocos_kdl_FOUND)
   find_path(VERESHCHAGIN_KDL_INCLUDE_DIR kdl/chainhdsolver_vereshchagin.hpp HINTS ${orocos_kdl_INCLUDE_DIRS})
   mark_as_advanced(VERESHCHAGIN_KDL_INCLUDE_DIR)

@@ -1,9 +1,12 @@
 // The KUKA LWR (robots/kuka_lwr.urdf: 7 revolute joints, tool0 merged into link_7), tip task on link_7:
-//   HD/<Policy>/kuka_regular/m:<m>, HD/<Policy>/kuka_stretched/m:<m>   m in {0, 3, 6}
-//   KDL_HD/kuka_regular/m:<m>, KDL_HD/kuka_stretched/m:<m>
+//   HD/<Policy>/kuka_<pool>/m:<m>   Policy in {Svd, SvdWarm, LdltRankOne, Rrqr}, m in {0, 3, 6}
+//   KDL_HD/kuka_<pool>/m:<m>
 //   FK|RNEA|CRBA|ABA/kuka_regular, KDL_FD_RNE/kuka_regular, KDL_ID_RNE/kuka_regular
-// "regular": a pool of 16 poses with the bending joints a2, a4, a6 at 0.3–1.4 rad (random sign), the
-// others in [−1, 1]; "stretched": q = 0 (the arm straight up, rank J = 3) with the same q̇ and τ.
+// "regular": a pool of 16 random poses with the bending joints a2, a4, a6 at 0.3–1.4 rad (random sign),
+// the others in [−1, 1]; "stretched": q = 0 (the arm straight up, rank J = 3) with the same q̇ and τ;
+// "trajectory": 2000 samples of a smooth closed 1 kHz trajectory from a bent pose through the regular
+// region into q = 0 and back (bench_support.hpp, kukaTrajectory), in order, as a controller calls it.
+// SvdWarm is Svd with setWarmStart(true).
 // Defaults (overridable): --benchmark_min_time=0.1 --benchmark_repetitions=9
 // --benchmark_enable_random_interleaving=true --benchmark_display_aggregates_only=true: report medians.
 
@@ -23,6 +26,7 @@ int main(int argc, char** argv) {
   std::deque<Robot> robots;
   robots.push_back({"kuka_regular", lwr, kukaStates(false), {}});
   robots.push_back({"kuka_stretched", lwr, kukaStates(true), {}});
+  robots.push_back({"kuka_trajectory", lwr, kukaTrajectory(), {}});
   std::deque<AccelerationConstraints<double>> tasks;
   const LinkIndex tip = lwr.linkIndex("link_7");
   const int reps = 0;  // the default --benchmark_repetitions applies to every row here
@@ -49,6 +53,7 @@ int main(int argc, char** argv) {
       const AccelerationConstraints<double>* task = &tasks.back();
       const std::string suffix = "/m:" + std::to_string(m);
       registerHybrid<Svd<double>>(robot.name, &robot, task, suffix, reps);
+      if (m > 0) registerHybrid<Svd<double>>(robot.name, &robot, task, suffix, reps, true);
       registerHybrid<LdltRankOne<double>>(robot.name, &robot, task, suffix, reps);
       registerHybrid<Rrqr<double>>(robot.name, &robot, task, suffix, reps);
 #ifdef VERESHCHAGIN_BENCH_HAVE_KDL

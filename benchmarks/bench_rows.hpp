@@ -4,9 +4,12 @@
 // call whose inputs are rejected computes nothing, so it must not be timed); the loop then cycles
 // through the pool, discards the (already checked) Status and keeps the outputs alive with
 // benchmark::DoNotOptimize. Counters: n (segments), m (constraint rows), rank (of the coupling
-// matrix at the last state), t_per_seg (CPU time per call divided by n, in seconds).
+// matrix at the last state), t_per_seg (CPU time per call divided by n, in seconds), and for Svd
+// sweeps (Jacobi sweeps per call over one pass of the pool, in order, after the timed loop).
+// "SvdWarm" rows are Svd with setWarmStart(true).
 
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -65,9 +68,11 @@ struct Cycle {
 };
 
 template <typename Policy>
-void hybridRow(benchmark::State& st, const Robot* robot, const AccelerationConstraints<double>* task) {
+void hybridRow(benchmark::State& st, const Robot* robot, const AccelerationConstraints<double>* task, bool warm) {
   const int m = rowCount(*task);
   HybridDynamics<double, Policy> solver(robot->model, m);
+  constexpr bool kSvd = std::is_same<Policy, Svd<double>>::value;
+  if constexpr (kSvd) solver.policy().setWarmStart(warm);
   const Eigen::Vector3d g = gravity();
   const auto solve = [&](const State& s) { return solver.compute(s.q, s.qd, s.tau, g, robot->no_wrenches, *task); };
   if (!inputsAccepted(st, robot, solve)) return;
@@ -81,13 +86,25 @@ void hybridRow(benchmark::State& st, const Robot* robot, const AccelerationConst
   }
   if (!solver.info().ok()) st.SkipWithError(("compute failed: " + describe(solver.info())).c_str());
   setCounters(st, robot->model.dof(), m, m > 0 ? solver.policy().rank() : 0);
+  if constexpr (kSvd) {
+    if (m > 0) {
+      long sweeps = 0;
+      for (const State& s : robot->states) {
+        (void)solver.compute(s.q, s.qd, s.tau, g, robot->no_wrenches, *task);  // checked before the loop
+        sweeps += solver.policy().sweeps();
+      }
+      st.counters["sweeps"] = static_cast<double>(sweeps) / static_cast<double>(robot->states.size());
+    }
+  }
 }
 
+/// warm: Svd only, with setWarmStart(true) (row name "SvdWarm").
 template <typename Policy>
 void registerHybrid(const std::string& robot_tag, const Robot* robot, const AccelerationConstraints<double>* task,
-                    const std::string& suffix, int repetitions) {
-  const std::string name = std::string("HD/") + PolicyName<Policy>::value + "/" + robot_tag + suffix;
-  auto* b = benchmark::RegisterBenchmark(name.c_str(), hybridRow<Policy>, robot, task);
+                    const std::string& suffix, int repetitions, bool warm = false) {
+  const std::string name =
+      std::string("HD/") + PolicyName<Policy>::value + (warm ? "Warm" : "") + "/" + robot_tag + suffix;
+  auto* b = benchmark::RegisterBenchmark(name.c_str(), hybridRow<Policy>, robot, task, warm);
   if (repetitions > 0) b->Repetitions(repetitions);
 }
 

@@ -7,7 +7,8 @@
 // prismatic joints, the rest revolute or continuous, random joint axes and origins, physical random
 // inertias, seed 2024 + n. The rows with constraints spread over intermediate links use revolute-only
 // chains of the same kind (seed 4048 + n; see spreadConstraints for why). States: a pool of kStates random (q, q̇, τ), cycled through by every row of
-// that robot (ours and KDL's alike), so that no row is timed on one lucky state.
+// that robot (ours and KDL's alike), so that no row is timed on one lucky state; the KUKA LWR also has a
+// trajectory pool (kukaTrajectory), cycled through in order, as a control loop calls the solver.
 
 #include <cmath>
 #include <cstdint>
@@ -84,6 +85,35 @@ inline std::vector<State> kukaStates(bool stretched) {
       s.q[j] = (u < 0 ? -1.0 : 1.0) * (0.3 + 1.1 * std::abs(u));
     }
     if (stretched) s.q.setZero();
+  }
+  return states;
+}
+
+/// The KUKA LWR's trajectory pool: what a 1 kHz controller sees. kTrajectoryStates samples, 1 ms apart,
+/// of one period (2 s) of a smooth closed joint trajectory, so that cycling through the pool never jumps:
+/// q(t) = c(t) (q_bent + 0.3 sin(2π·3t/T + φ_j)) with c(t) = (1 + cos 2πt/T)/2, from a regular bent pose
+/// (the bending joints a2, a4, a6 at 1.0, −1.2, 0.9 rad) through the regular region into the stretched
+/// pose q = 0 exactly (at t = T/2, sample kTrajectoryStates/2) and back; q̇ is its exact derivative,
+/// τ = 5 sin(2πt/T + j), the q̈ of the inverse-dynamics rows its second derivative.
+constexpr int kTrajectoryStates = 2000;
+
+inline std::vector<State> kukaTrajectory() {
+  const double period = 2.0, pi = 3.14159265358979323846;
+  const double bent[7] = {0.4, 1.0, -0.5, -1.2, 0.6, 0.9, -0.3};
+  std::vector<State> states;
+  for (int k = 0; k < kTrajectoryStates; ++k) {
+    const double phase = pi * (2.0 * k / kTrajectoryStates), w = 2.0 * pi / period;  // phase = w t, exactly π at T/2
+    const double c = 0.5 * (1.0 + std::cos(phase)), dc = -0.5 * w * std::sin(phase), ddc = -0.5 * w * w * std::cos(phase);
+    State s{Eigen::VectorXd(7), Eigen::VectorXd(7), Eigen::VectorXd(7), Eigen::VectorXd(7)};
+    for (int j = 0; j < 7; ++j) {
+      const double d = bent[j] + 0.3 * std::sin(3.0 * phase + j), dd = 0.9 * w * std::cos(3.0 * phase + j),
+                   ddd = -2.7 * w * w * std::sin(3.0 * phase + j);
+      s.q[j] = c * d;
+      s.qd[j] = dc * d + c * dd;
+      s.qdd[j] = ddc * d + 2.0 * dc * dd + c * ddd;
+      s.tau[j] = 5.0 * std::sin(phase + j);
+    }
+    states.push_back(s);
   }
   return states;
 }

@@ -3,6 +3,8 @@
 plots of docs/figures/ and the Markdown tables of docs/benchmarks.md.
 
     python3 benchmarks/plot_benchmarks.py --out docs/figures --tables tables.md kuka.json chains.json
+    python3 benchmarks/plot_benchmarks.py --merge kuka.bench.json kuka.bench.r1.json kuka.bench.r2.json
+    python3 benchmarks/plot_benchmarks.py --builds bench=kuka.bench.json bench-clang=kuka.bench-clang.json
 
 Every number is the CPU time per call of one row, taken from the `median` aggregate when the row was
 repeated (else from its single run); every ratio divides two numbers of the same JSON file, i.e. of one
@@ -29,6 +31,7 @@ STYLE = {
     "ABA": dict(color="tab:gray", marker=".", linestyle=":"),
 }
 TIP_M = [0, 1, 3, 6]
+KUKA_POOLS = [("kuka_regular", "regular"), ("kuka_stretched", "stretched q = 0"), ("kuka_trajectory", "trajectory 1 kHz")]
 UNIT_NS = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
 
 
@@ -48,6 +51,7 @@ class Row:
         self.n = int(entry.get("n", 0))
         self.m = int(entry.get("m", 0))
         self.rank = int(entry["rank"]) if "rank" in entry else None
+        self.sweeps = entry.get("sweeps")
         self.ns = entry["cpu_time"] * UNIT_NS[entry.get("time_unit", "ns")]
         self.real_ns = entry["real_time"] * UNIT_NS[entry.get("time_unit", "ns")]
         self.cv = None
@@ -353,7 +357,7 @@ def tables(rows, context):
         out("### KUKA LWR (median CPU time per call; speed-up = KDL / ours, same run)\n")
         out("| pose | m | Svd | LdltRankOne | Rrqr | KDL Vereshchagin | KDL/Svd | KDL/LdltRankOne | KDL/Rrqr | rank |")
         out("|---|---|---|---|---|---|---|---|---|---|")
-        for robot, label in (("kuka_regular", "regular"), ("kuka_stretched", "stretched q = 0")):
+        for robot, label in KUKA_POOLS:
             for m in (0, 3, 6):
                 r = [get(rows, "HD", p, robot, None, m) for p in POLICIES]
                 k = get(rows, "KDL_HD", None, robot, None, m)
@@ -362,6 +366,19 @@ def tables(rows, context):
                     label, m, *[fmt_time(x.ns if x else None) for x in r], fmt_time(k.ns if k else None),
                     *[fmt_ratio(k, x) for x in r], rank))
         out("")
+        if get(rows, "HD", "SvdWarm", "kuka_regular", None, 6):
+            out("### Svd with and without warm start (median CPU time per call; Jacobi sweeps per call)\n")
+            out("| pool | m | Svd | SvdWarm | KDL | KDL/Svd | KDL/SvdWarm | Svd/SvdWarm | sweeps cold → warm | rank |")
+            out("|---|---|---|---|---|---|---|---|---|---|")
+            for robot, label in KUKA_POOLS:
+                for m in (3, 6):
+                    c, w = get(rows, "HD", "Svd", robot, None, m), get(rows, "HD", "SvdWarm", robot, None, m)
+                    k = get(rows, "KDL_HD", None, robot, None, m)
+                    sweeps = "%.2f → %.2f" % (c.sweeps, w.sweeps) if c and w and c.sweeps and w.sweeps else "—"
+                    out("| %s | %d | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+                        label, m, fmt_time(c.ns if c else None), fmt_time(w.ns if w else None), fmt_time(k.ns if k else None),
+                        fmt_ratio(k, c), fmt_ratio(k, w), fmt_ratio(c, w), sweeps, c.rank if c else "—"))
+            out("")
         out("| classical, regular poses | ours | KDL | KDL/ours |")
         out("|---|---|---|---|")
         for label, ours, theirs in (("FK (poses of all bodies)", "FK", None), ("RNEA / ChainIdSolver_RNE", "RNEA", "KDL_ID_RNE"),
@@ -438,12 +455,81 @@ def tables(rows, context):
     return "\n".join(lines)
 
 
+def merge(out_path, paths):
+    """Several runs of one program (rounds of run_benchmarks.sh) as one file: every repetition kept, and
+    a median aggregate per row over all of them (what load() then reads)."""
+    merged, times = None, {}
+    for path in paths:
+        with open(path) as f:
+            data = json.load(f)
+        if merged is None:
+            merged = {"context": data.get("context", {}), "benchmarks": []}
+        for entry in data["benchmarks"]:
+            if entry.get("run_type") == "aggregate" or entry.get("error_occurred"):
+                continue
+            merged["benchmarks"].append(entry)
+            times.setdefault(entry.get("run_name", entry["name"]), []).append(entry)
+    for name, entries in times.items():
+        ordered = sorted(entries, key=lambda e: e["cpu_time"])
+        median = dict(ordered[len(ordered) // 2])
+        if len(ordered) % 2 == 0:  # the mean of the two middle ones, as Google Benchmark's median
+            for field in ("cpu_time", "real_time"):
+                median[field] = 0.5 * (ordered[len(ordered) // 2 - 1][field] + ordered[len(ordered) // 2][field])
+        median.update(run_type="aggregate", aggregate_name="median", name=name + "_median", run_name=name)
+        merged["benchmarks"].append(median)
+    with open(out_path, "w") as f:
+        json.dump(merged, f)
+
+
+def builds_table(specs):
+    """The same rows in several builds (label=kuka.json), and each build's time / the first build's."""
+    builds = []
+    for spec in specs:
+        label, path = spec.split("=", 1)
+        builds.append((label, load([path])[0]))
+    picks = [("HD", p, robot, m) for robot in ("kuka_regular", "kuka_trajectory") for m in (0, 6)
+             for p in ("Svd", "SvdWarm", "LdltRankOne", "Rrqr") if not (m == 0 and p != "LdltRankOne")]
+    picks += [("KDL_HD", None, robot, m) for robot in ("kuka_regular", "kuka_trajectory") for m in (0, 6)]
+    picks += [(f, None, "kuka_regular", 0) for f in ("ABA", "RNEA", "KDL_FD_RNE", "KDL_ID_RNE")]
+    ref = builds[0][0]
+    lines = ["| row | " + " | ".join(label for label, _ in builds) + " | " +
+             " | ".join("%s / %s" % (label, ref) for label, _ in builds[1:]) + " |",
+             "|---|" + "---|" * (2 * len(builds) - 1)]
+    for family, impl, robot, m in picks:
+        vals = [get(rows, family, impl, robot, None, m) for _, rows in builds]
+        if not any(vals):
+            continue
+        name = "%s %s, %s, m = %d" % (family, impl or "", robot.replace("kuka_", ""), m)
+        lines.append("| %s | %s | %s |" % (name.replace("  ", " "), " | ".join(fmt_time(v.ns if v else None) for v in vals),
+                                           " | ".join("%.2f" % (v.ns / vals[0].ns) if v and vals[0] else "—" for v in vals[1:])))
+    lines.append("")
+    lines.append("Speed-up over KDL within each build (KDL / ours, m = 6):\n")
+    lines.append("| pool | policy | " + " | ".join(label for label, _ in builds) + " |")
+    lines.append("|---|---|" + "---|" * len(builds))
+    for robot in ("kuka_regular", "kuka_trajectory"):
+        for p in ("Svd", "SvdWarm", "LdltRankOne", "Rrqr"):
+            cells = []
+            for _, rows in builds:
+                ours, kdl = get(rows, "HD", p, robot, None, 6), get(rows, "KDL_HD", None, robot, None, 6)
+                cells.append(fmt_ratio(kdl, ours) if ours and kdl else "—")
+            lines.append("| %s | %s | %s |" % (robot.replace("kuka_", ""), p, " | ".join(cells)))
+    return "\n".join(lines)
+
+
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("json", nargs="+", help="Google Benchmark JSON files (--benchmark_out_format=json)")
+    parser.add_argument("json", nargs="*", help="Google Benchmark JSON files (--benchmark_out_format=json)")
     parser.add_argument("--out", default="docs/figures", help="directory for the PNG files")
     parser.add_argument("--tables", help="also write the Markdown tables to this file")
+    parser.add_argument("--merge", metavar="OUT", help="merge the JSON files (rounds of one build) into OUT and stop")
+    parser.add_argument("--builds", nargs="+", metavar="LABEL=JSON", help="print the table comparing builds and stop")
     args = parser.parse_args(argv)
+    if args.merge:
+        merge(args.merge, args.json)
+        return 0
+    if args.builds:
+        print(builds_table(args.builds))
+        return 0
     rows, context = load(args.json)
     os.makedirs(args.out, exist_ok=True)
     written = []

@@ -1,8 +1,9 @@
 // A plain driver for profilers (valgrind --tool=callgrind, perf): the KUKA LWR row of
 // vereshchagin_bench_kuka, the same -O3 code plus -g, without Google Benchmark's machinery.
 //
-//   vereshchagin_profile_kuka <svd|ldlt|rrqr|aba> <m: 0..6> <regular|stretched> <calls>
+//   vereshchagin_profile_kuka <svd|svdwarm|ldlt|rrqr|aba> <m: 0..6> <regular|stretched|trajectory> <calls>
 //
+// svdwarm: Svd with setWarmStart(true). trajectory: the 1 kHz trajectory pool, in order (bench_support.hpp).
 // The solver is constructed, its Status checked on every state of the pool, and warmed up first; then
 // `calls` solves run inside solveMany(), which is never inlined, so that
 // `callgrind --toggle-collect='*solveMany*'` measures exactly the solves.
@@ -10,8 +11,8 @@
 
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <string>
+#include <type_traits>
 
 #include "bench_support.hpp"
 #include "vereshchagin/io/urdf.hpp"
@@ -26,7 +27,7 @@ __attribute__((noinline)) double solveMany(HybridDynamics<double, Policy>& solve
                                            long calls) {
   double sum = 0.0;
   for (long c = 0; c < calls; ++c) {
-    const State& s = states[static_cast<std::size_t>(c % kStates)];
+    const State& s = states[static_cast<std::size_t>(c) % states.size()];
     (void)solver.compute(s.q, s.qd, s.tau, gravity(), none, task);  // Status checked once per state in run()
     sum += solver.jointAccelerations()[6];
   }
@@ -37,7 +38,7 @@ __attribute__((noinline)) double abaMany(const Model<double>& model, Workspace<d
                                          const std::vector<State>& states, Eigen::VectorXd& qdd, long calls) {
   double sum = 0.0;
   for (long c = 0; c < calls; ++c) {
-    const State& s = states[static_cast<std::size_t>(c % kStates)];
+    const State& s = states[static_cast<std::size_t>(c) % states.size()];
     (void)aba(model, ws, s.q, s.qd, s.tau, gravity(), qdd);  // Status checked once per state in main()
     sum += qdd[6];
   }
@@ -45,9 +46,10 @@ __attribute__((noinline)) double abaMany(const Model<double>& model, Workspace<d
 }
 
 template <typename Policy>
-int run(const Model<double>& model, const std::vector<State>& states, int m, long calls) {
+int run(const Model<double>& model, const std::vector<State>& states, int m, long calls, bool warm = false) {
   const AccelerationConstraints<double> task = tipConstraints(model, m);
   HybridDynamics<double, Policy> solver(model, m);
+  if constexpr (std::is_same<Policy, Svd<double>>::value) solver.policy().setWarmStart(warm);
   const LinkWrenches<double> none;
   for (const State& s : states) {
     const Status status = solver.compute(s.q, s.qd, s.tau, gravity(), none, task);
@@ -58,7 +60,18 @@ int run(const Model<double>& model, const std::vector<State>& states, int m, lon
   }
   solveMany(solver, states, task, none, 100);  // warm-up (collected too: 100 calls, negligible)
   const double sum = solveMany(solver, states, task, none, calls);
-  std::printf("%ld calls, m = %d, rank %d, checksum %.6g\n", calls, m, m > 0 ? solver.policy().rank() : 0, sum);
+  std::printf("%ld calls, m = %d, rank %d, checksum %.6g", calls, m, m > 0 ? solver.policy().rank() : 0, sum);
+  if constexpr (std::is_same<Policy, Svd<double>>::value) {
+    if (m > 0) {  // Jacobi sweeps per call over one pass of the pool, in order (outside the collected region)
+      long sweeps = 0;
+      for (const State& s : states) {
+        (void)solver.compute(s.q, s.qd, s.tau, gravity(), none, task);
+        sweeps += solver.policy().sweeps();
+      }
+      std::printf(", %.2f Jacobi sweeps per call", static_cast<double>(sweeps) / static_cast<double>(states.size()));
+    }
+  }
+  std::printf("\n");
   return 0;
 }
 
@@ -66,17 +79,19 @@ int run(const Model<double>& model, const std::vector<State>& states, int m, lon
 
 int main(int argc, char** argv) {
   if (argc != 5) {
-    std::fprintf(stderr, "usage: %s <svd|ldlt|rrqr|aba> <m: 0..6> <regular|stretched> <calls>\n", argv[0]);
+    std::fprintf(stderr, "usage: %s <svd|svdwarm|ldlt|rrqr|aba> <m: 0..6> <regular|stretched|trajectory> <calls>\n",
+                 argv[0]);
     return 2;
   }
   const std::string policy = argv[1];
   const int m = std::atoi(argv[2]);
-  const bool stretched = std::strcmp(argv[3], "stretched") == 0;
+  const std::string pool = argv[3];
   const long calls = std::atol(argv[4]);
-  if (m < 0 || m > 6 || calls <= 0) return 2;
+  if (m < 0 || m > 6 || calls <= 0 || (pool != "regular" && pool != "stretched" && pool != "trajectory")) return 2;
   const Model<double> model = loadUrdfFile(std::string(VERESHCHAGIN_SOURCE_DIR) + "/robots/kuka_lwr.urdf");
-  const std::vector<State> states = kukaStates(stretched);
+  const std::vector<State> states = pool == "trajectory" ? kukaTrajectory() : kukaStates(pool == "stretched");
   if (policy == "svd") return run<Svd<double>>(model, states, m, calls);
+  if (policy == "svdwarm") return run<Svd<double>>(model, states, m, calls, true);
   if (policy == "ldlt") return run<LdltRankOne<double>>(model, states, m, calls);
   if (policy == "rrqr") return run<Rrqr<double>>(model, states, m, calls);
   if (policy == "aba") {

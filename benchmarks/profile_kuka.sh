@@ -4,8 +4,9 @@
 # cpu-clock event (time samples, self per function). The driver is vereshchagin_profile_kuka: the same
 # -O3 -DNDEBUG code as the benchmarks, plus -g.
 #
-#   benchmarks/profile_kuka.sh            # Svd, LdltRankOne, Rrqr at m = 6, LdltRankOne at m = 0, aba()
-#   CASES="svd:6 ldlt:3" benchmarks/profile_kuka.sh
+#   benchmarks/profile_kuka.sh            # Svd, LdltRankOne, Rrqr at m = 6, LdltRankOne at m = 0, aba(),
+#                                         # and Svd cold and warm (svdwarm) at m = 6 on the trajectory pool
+#   CASES="svd:6 ldlt:3 svdwarm:6:trajectory" benchmarks/profile_kuka.sh   # policy:m[:pool], pool regular by default
 #
 # Output in build/bench/profile/: callgrind.<case>.out (open with callgrind_annotate or kcachegrind),
 # <case>.callgrind.txt (inclusive instructions per call of every function of ours, Eigen's and libm's),
@@ -18,7 +19,7 @@ out="build/bench/profile"
 bin="build/bench/benchmarks/vereshchagin_profile_kuka"
 calls="${CALLS:-2000}"              # callgrind: ~80k instructions per call, 2000 calls take ~1 s
 perf_calls="${PERF_CALLS:-200000}"  # perf: ~2 s of solving, ~40k samples at 20 kHz
-cases="${CASES:-svd:6 ldlt:6 rrqr:6 ldlt:0 aba:0}"
+cases="${CASES:-svd:6 ldlt:6 rrqr:6 ldlt:0 aba:0 svd:6:trajectory svdwarm:6:trajectory svdwarm:6:regular}"
 
 cmake --preset bench > /dev/null
 cmake --build --preset bench --target vereshchagin_profile_kuka
@@ -32,15 +33,16 @@ fi
 rm -f "$out/perf.probe"
 
 for c in $cases; do
-  policy="${c%%:*}"
-  m="${c##*:}"
+  IFS=: read -r policy m pool <<< "$c"
+  pool="${pool:-regular}"
   tag="${policy}_m${m}"
+  [ "$pool" = regular ] || tag="${tag}_${pool}"
   valgrind --tool=callgrind --callgrind-out-file="$out/callgrind.$tag.out" \
-    --toggle-collect='*solveMany*' --toggle-collect='*abaMany*' "$bin" "$policy" "$m" regular "$calls" \
-    > /dev/null 2> "$out/callgrind.$tag.log"
+    --toggle-collect='*solveMany*' --toggle-collect='*abaMany*' "$bin" "$policy" "$m" "$pool" "$calls" \
+    > "$out/$tag.driver.txt" 2> "$out/callgrind.$tag.log"
   callgrind_annotate --inclusive=yes --auto=no --threshold=99.9 "$out/callgrind.$tag.out" > "$out/$tag.callgrind.raw.txt"
   if [ "$have_perf" = 1 ]; then
-    perf record -q -e cpu-clock -F 20000 -o "$out/perf.$tag.data" "$bin" "$policy" "$m" regular "$perf_calls" > /dev/null 2>&1
+    perf record -q -e cpu-clock -F 20000 -o "$out/perf.$tag.data" "$bin" "$policy" "$m" "$pool" "$perf_calls" > /dev/null 2>&1
     perf report -i "$out/perf.$tag.data" --no-children --sort symbol --stdio 2> /dev/null > "$out/$tag.perf.raw.txt"
   fi
   python3 - "$out" "$tag" "$calls" "$have_perf" >> "$out/summary.txt" <<'EOF'
@@ -75,6 +77,7 @@ for line in open(f"{out}/{tag}.callgrind.raw.txt").read().splitlines():
     if ir > best.get(fn, (0, 0))[0]:
         best[fn] = (ir, pct)
 print(f"=== {tag}: callgrind, inclusive instructions per call ({calls} calls collected)")
+print("  driver: " + open(f"{out}/{tag}.driver.txt").read().strip())
 for fn, (ir, pct) in sorted(best.items(), key=lambda kv: -kv[1][0]):
     if pct >= 0.8:
         print(f"  {ir / calls:10.0f} Ir/call  {pct:5.1f} %  {fn}")

@@ -5,6 +5,15 @@
 // an SVD of L itself fails below ≈ 1e-16. Rank, lost combinations and the minimum-norm solve come from
 // it. The SVD is our one-sided Jacobi (one_sided_jacobi_svd.hpp): a full decomposition on every call,
 // at about half the cost of Eigen's two-sided JacobiSVD on the same 6 × 6 factor.
+//
+// setWarmStart(true) (off by default) starts each call's Jacobi sweeps from the previous call's right
+// singular vectors: in a control loop successive factors are close, and the sweeps converge in about
+// half as many steps. The stopping test is the same, so a full-rank result is the same to rounding (not
+// bit for bit, which is why it is opt-in: by default a reused solver is bit-identical to a fresh one).
+// A singular call is decomposed cold (again, if the warm attempt found it singular; directly, if the
+// previous call was singular too), so its lost combinations and projected solve are bit for bit a fresh
+// solver's: that solve works in the rows' own units, where L's conditioning amplifies rounding in the
+// lost basis (near the stretched KUKA, bases that agreed to 1e-15 gave ν differing by 1e-6 relative).
 
 #include <cmath>
 
@@ -31,6 +40,7 @@ class Svd : public CouplingPolicyBase<Svd<ScalarT, MaxRowsT>, ScalarT, MaxRowsT>
     scaled_.setZero(m, m);
     row_.setZero(m);
     svd_.resize(m);
+    last_singular_ = false;
     lambda_.setZero(m);
     tmp_.setZero(m);
     scaled_rhs_.setZero(m);
@@ -68,9 +78,16 @@ class Svd : public CouplingPolicyBase<Svd<ScalarT, MaxRowsT>, ScalarT, MaxRowsT>
     matchDerivativeSizes(factor_, this->like_);
     this->computeScaling();
     scaled_ = factor_ * this->scale_.cwiseInverse().asDiagonal();
-    svd_.compute(scaled_);
+    const bool warm = warm_start_ && !last_singular_;
+    sweeps_ = warm ? svd_.computeWarm(scaled_, true) : svd_.compute(scaled_);
     lambda_ = svd_.singularValues().cwiseAbs2();
     this->classify(lambda_);
+    if (warm && this->rank_ < m) {  // singular: cold after all (see the file comment)
+      sweeps_ += svd_.compute(scaled_);
+      lambda_ = svd_.singularValues().cwiseAbs2();
+      this->classify(lambda_);
+    }
+    last_singular_ = this->rank_ < m;
     const int k = m - this->rank_;
     for (int a = 0; a < k; ++a)
       this->null_.col(a) = this->scale_.cwiseInverse().cwiseProduct(svd_.matrixV().col(this->rank_ + a));
@@ -83,6 +100,18 @@ class Svd : public CouplingPolicyBase<Svd<ScalarT, MaxRowsT>, ScalarT, MaxRowsT>
   }
   /// The square-root factor R (upper triangular, RᵀR = L).
   const Matrix& squareRootFactor() const { return factor_; }
+
+  /// Warm start (see the file comment): on, each compute() starts from the previous one's right singular
+  /// vectors. Either way the previous vectors are forgotten, so the next call starts from V = I.
+  void setWarmStart(bool on) {
+    warm_start_ = on;
+    last_singular_ = false;
+    svd_.forgetPrevious();
+  }
+  bool warmStart() const { return warm_start_; }
+  /// Jacobi sweeps the last compute() took (the last one finds every pair orthogonal; a warm attempt that
+  /// found the task singular and the cold decomposition that followed are counted together).
+  int sweeps() const { return sweeps_; }
 
  private:
   // L⁻¹ r = S⁻¹ Ṽ Σ̃⁻² Ṽᵀ S⁻¹ r.
@@ -98,6 +127,9 @@ class Svd : public CouplingPolicyBase<Svd<ScalarT, MaxRowsT>, ScalarT, MaxRowsT>
   Matrix factor_, scaled_;
   Vector row_, lambda_, tmp_, scaled_rhs_;
   detail::OneSidedJacobiSvd<Scalar, MaxRowsT> svd_;
+  bool warm_start_ = false;
+  bool last_singular_ = false;  // the previous compute() was singular: decompose cold directly
+  int sweeps_ = 0;
 };
 
 }  // namespace vereshchagin
