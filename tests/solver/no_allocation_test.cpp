@@ -218,3 +218,30 @@ TEST_P(NoAllocationTest, BadInputIsRejectedWithoutAllocating) {
 
 }  // namespace
 }  // namespace vereshchagin
+
+namespace vereshchagin {
+namespace {
+
+// A copy of a solver is as real-time safe as the original, from its first compute on: the solver's
+// bookkeeping is sized, not merely reserved (a copied std::vector keeps the size, not the capacity).
+// Found by the Python module, which gives each batch thread a solver of its own.
+TEST(NoAllocationOfCopies, ACopiedSolverAllocatesNothingOnItsFirstCompute) {
+  const auto robot = test::randomTrees()[2];
+  const Model<double> model = randomModel<double>(robot.options, robot.seed);
+  test::Random rng(5);
+  for (const auto& scenario : test::constraintScenarios(model, /*tree=*/true)) {
+    SCOPED_TRACE(scenario.name);
+    Problem p;
+    test::Oracle o;
+    ASSERT_TRUE(test::randomFeasibleTask(model, rng, scenario, 0, p, o));
+    const HybridDynamics<double, LdltRankOne<double>> original(model, constraintRowCount(p.constraints));
+    HybridDynamics<double, LdltRankOne<double>> copy = original;
+    test::NoAllocationGuard guard;
+    const Status status = copy.compute(p.q, p.qd, p.tau, p.gravity, p.wrenches, p.constraints);
+    EXPECT_EQ(guard.stop(), 0u) << p.constraints.size() << " sets";
+    EXPECT_TRUE(test::isOk(status));
+  }
+}
+
+}  // namespace
+}  // namespace vereshchagin

@@ -19,21 +19,30 @@ void initArticulatedBody(const Model<Scalar>& model, Workspace<Scalar>& ws, Body
 
 /// ABA's inward step at joint i: U_i = I^A_i S_i, D_i = S_iᵀ U_i + rotor inertia, u_i = τ_i − S_iᵀ p^A_i,
 /// then the parent receives X*(I^A_i − U Uᵀ/D) X⁻¹ and X*(p^A_i + I^a c_i + U u_i/D).
-/// S is one axis in the linear or the angular half, so U is three columns of I^A times the axis.
+/// S is ±e_k (a coordinate-axis kind: U is one column of I^A, D one entry) or one general axis in the
+/// linear or the angular half (U is three columns of I^A times the axis).
 template <typename Scalar>
 void articulatedInwardStep(const Model<Scalar>& model, Workspace<Scalar>& ws, BodyIndex i, const Scalar& tau_i) {
   const Matrix6<Scalar>& inertia = ws.inertia_articulated[i].matrix();
   const Vector3<Scalar>& axis = model.bodyJointAxis(i);
-  const bool prismatic = model.bodyJointType(i) == JointType::Prismatic;
-  Vector6<Scalar> u_vec;
-  if (prismatic)
-    u_vec.noalias() = inertia.template leftCols<3>() * axis;
-  else
-    u_vec.noalias() = inertia.template rightCols<3>() * axis;
   const Force<Scalar>& bias = ws.bias_articulated[i];
+  const int entry = model.motionSubspaceEntry(i);
+  Vector6<Scalar> u_vec;
+  if (entry >= 0) {
+    const Scalar& sign = axis[entry % 3];
+    u_vec = inertia.col(entry) * sign;
+    ws.d[i] = inertia(entry, entry) + model.rotorInertia(i);
+    ws.u[i] = tau_i - sign * (entry < 3 ? bias.linear()[entry] : bias.angular()[entry - 3]);
+  } else {
+    const bool prismatic = isPrismaticKind(model.bodyJointKind(i));
+    if (prismatic)
+      u_vec.noalias() = inertia.template leftCols<3>() * axis;
+    else
+      u_vec.noalias() = inertia.template rightCols<3>() * axis;
+    ws.d[i] = axis.dot(prismatic ? u_vec.template head<3>() : u_vec.template tail<3>()) + model.rotorInertia(i);
+    ws.u[i] = tau_i - axis.dot(prismatic ? bias.linear() : bias.angular());
+  }
   ws.u_force[i] = Force<Scalar>::fromVector(u_vec);
-  ws.d[i] = axis.dot(prismatic ? u_vec.template head<3>() : u_vec.template tail<3>()) + model.rotorInertia(i);
-  ws.u[i] = tau_i - axis.dot(prismatic ? bias.linear() : bias.angular());
   const BodyIndex p = model.parent(i);
   if (p == kRootBody) return;
   const Vector6<Scalar> u_over_d = u_vec * (Scalar(1) / ws.d[i]);  // one division, not six

@@ -17,7 +17,7 @@ namespace detail {
 template <typename Scalar>
 void positionSweep(const Model<Scalar>& model, Workspace<Scalar>& ws, const ConstVectorRef<Scalar>& q) {
   for (BodyIndex i(0); i < model.dof(); ++i) {
-    ws.x_parent[i] = displacedPlacement(model.treePlacement(i), model.bodyJointType(i), model.bodyJointAxis(i), q[i]);
+    ws.x_parent[i] = displacedPlacement(model.treePlacement(i), model.bodyJointKind(i), model.bodyJointAxis(i), q[i]);
     const BodyIndex p = model.parent(i);
     ws.x_base[i] = p == kRootBody ? ws.x_parent[i] : ws.x_base[p] * ws.x_parent[i];
   }

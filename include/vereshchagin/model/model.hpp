@@ -19,6 +19,7 @@
 
 #include "vereshchagin/model/index.hpp"
 #include "vereshchagin/model/joint.hpp"
+#include "vereshchagin/model/joint_kind.hpp"
 #include "vereshchagin/model/link.hpp"
 #include "vereshchagin/model/model_error.hpp"
 
@@ -40,6 +41,10 @@ class Model {
   LinkIndex linkOfBody(BodyIndex body) const { return body_link_[body]; }
   /// The type of the joint that moves the body (joint(jointOfBody(body)).type).
   JointType bodyJointType(BodyIndex body) const { return joint_type_[body]; }
+  /// How the engine moves that joint (a coordinate axis or a general one; model/joint_kind.hpp).
+  JointKind bodyJointKind(BodyIndex body) const { return joint_kind_[body]; }
+  /// The one non-zero entry of S (jointKindSubspaceIndex of the kind), −1 for a general axis.
+  int motionSubspaceEntry(BodyIndex body) const { return subspace_entry_[body]; }
   /// The unit axis of that joint, in the body frame.
   const Vector3<Scalar>& bodyJointAxis(BodyIndex body) const { return joint_axis_[body]; }
   /// The joint's motion subspace S in the body frame, [linear; angular].
@@ -150,6 +155,8 @@ class Model {
   std::vector<JointIndex> body_joint_;
   std::vector<LinkIndex> body_link_;
   std::vector<JointType> joint_type_;
+  std::vector<JointKind> joint_kind_;
+  std::vector<int> subspace_entry_;
   std::vector<Vector3<Scalar>> joint_axis_;
   std::vector<Motion<Scalar>> motion_subspace_;
   std::vector<Transform<Scalar>> tree_placement_;

@@ -271,6 +271,8 @@ Model<Scalar> ModelBuilder<Scalar>::fill(const Topology& t, const std::vector<in
       m.body_joint_.push_back(nj);
       m.body_link_.push_back(LinkIndex(nl));
       m.joint_type_.push_back(jd.type);
+      m.joint_kind_.push_back(jointKindOf(jd.type, jd.axis));
+      m.subspace_entry_.push_back(jointKindSubspaceIndex(m.joint_kind_.back()));
       m.joint_axis_.push_back(jd.axis);
       m.motion_subspace_.push_back(jointMotionSubspace(jd.type, jd.axis));
       m.tree_placement_.push_back(placement_in_parent_body);

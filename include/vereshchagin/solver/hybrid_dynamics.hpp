@@ -9,8 +9,9 @@
 //   outward  X_i(q), v_i, c_i = v_i × S_i q̇_i, I^A_i = I_i, p^A_i = v_i ×* I_i v_i − f_ext_i
 //   inward   D_i = d_i + S_iᵀ I^A_i S_i, u_i = τ_i − S_iᵀ p^A_i, w_i = A_iᵀ S_i, L += w_i w_iᵀ / D_i,
 //            A^a_i = A_i − I^A_i S_i w_iᵀ / D_i (unit constraint forces seen through joint i),
-//            parent gets X*(I^A_i − U Uᵀ/D), X*(p^A_i + I^a c_i + U u_i/D), X* A^a_i and the
-//            acceleration energy e_i + A^aᵀ c_i + w_i u_i / D_i
+//            parent gets X*(I^A_i − U Uᵀ/D), X*(p^A_i + I^a c_i + U u_i/D), A^a_i and the
+//            acceleration energy e_i + A^aᵀ c_i + w_i u_i / D_i (the constraint columns A are kept
+//            in root coordinates, so they pass from child to parent untransformed)
 //   base     L ν = A_0ᵀ a_0 + e_0 − b'   (b' = b plus the gravity and classical corrections)
 //   outward  q̈_i = (u_i − U_iᵀ a'_i − w_iᵀ ν) / D_i with a'_i = X a_λ + c_i, a_i = a'_i + S_i q̈_i.
 // The articulated-body parts are ABA's own steps (algorithms/aba.hpp). Constraint columns are ordered
@@ -18,6 +19,7 @@
 // constraints below it.
 
 #include <algorithm>
+#include <limits>
 #include <vector>
 
 #include "vereshchagin/algorithms/aba.hpp"
@@ -38,6 +40,8 @@ class HybridDynamics {
  public:
   using Scalar = ScalarT;
   using ConstraintVector = typename Policy::Vector;
+  /// 6 × m constraint columns, on the stack when the policy has a compile-time maximum of rows.
+  using ColumnMatrix = Eigen::Matrix<Scalar, 6, Eigen::Dynamic, 0, 6, Policy::MaxRows>;
 
   /// Allocates everything for `model` (copied: the solver never refers to the caller's model) and
   /// exactly `constraint_rows` constraint rows in total (at most Policy::MaxRows). Throws ModelError
@@ -119,15 +123,18 @@ class HybridDynamics {
   Status status_;
   std::vector<BodyIndex> subtree_end_;
   std::vector<int> col_begin_, col_end_;
-  std::vector<Matrix6X<Scalar>> unit_forces_;   // A_i per body (6 × m, only its subtree's columns used)
-  Matrix6X<Scalar> base_unit_forces_;           // A_0 in root coordinates
-  std::vector<VectorX<Scalar>> energy_;         // acceleration energy e_i per body
-  VectorX<Scalar> base_energy_;
+  // The constraint columns live in root coordinates for the whole call: a column belongs to one body
+  // and flows along one path to the root, so one 6 × m matrix, updated in place by each joint it
+  // passes, holds A_i of every body at once, and no joint has to transform it (see inwardStep).
+  ColumnMatrix unit_forces_;                    // A_i → A^a_i → … → A_0, root coordinates
+  ConstraintVector energy_;                     // e_i → … → e_0, in place likewise
+  ColumnMatrix columns_root_;                   // each constraint column as loaded, root coordinates
+  std::vector<Motion<Scalar>> subspace_root_;   // S_i in root coordinates (bodies with constraints below)
   MatrixX<Scalar> w_;                           // w_i per joint (m × n)
-  Matrix6X<Scalar> columns_body_;               // each constraint column in its body's coordinates
   Matrix6X<Scalar> directions_;                 // as given, user order
   std::vector<BodyIndex> column_body_;
   std::vector<int> column_user_, set_of_column_, set_order_, set_offset_;
+  int set_count_ = 0;
   ConstraintVector rhs_, b_spatial_, nu_internal_, nu_, unmet_;
   VectorX<Scalar> qdd_, tau_constraint_;
   std::vector<Force<Scalar>> body_constraint_force_;
@@ -154,21 +161,20 @@ HybridDynamics<Scalar, Policy>::HybridDynamics(const Model<Scalar>& model, int c
     const BodyIndex p = model_.parent(i);
     if (p != kRootBody) subtree_end_[p] = std::max(subtree_end_[p], subtree_end_[i]);
   }
-  unit_forces_.assign(n, Matrix6X<Scalar>::Zero(6, m_));
-  base_unit_forces_.setZero(6, m_);
-  energy_.assign(n, VectorX<Scalar>::Zero(m_));
-  base_energy_.setZero(m_);
+  unit_forces_.setZero(6, m_);
+  energy_.setZero(m_);
+  columns_root_.setZero(6, m_);
+  subspace_root_.assign(n, Motion<Scalar>());
   w_.setZero(m_, n);
   col_begin_.assign(n, 0);
   col_end_.assign(n, 0);
-  columns_body_.setZero(6, m_);
   directions_.setZero(6, m_);
   column_body_.assign(m_, kRootBody);
   column_user_.assign(m_, 0);
   set_of_column_.assign(m_, 0);
-  set_order_.reserve(m_);
-  set_offset_.reserve(m_ + 1);
-  set_offset_.assign(1, 0);
+  // At most m sets (each has a row): sized once, so that copies of the solver allocate nothing either.
+  set_order_.assign(m_, 0);
+  set_offset_.assign(m_ + 1, 0);
   rhs_.setZero(m_);
   b_spatial_.setZero(m_);
   nu_internal_.setZero(m_);
@@ -246,8 +252,7 @@ Status HybridDynamics<Scalar, Policy>::validate(const ConstVectorRef<Scalar>& q,
 template <typename Scalar, typename Policy>
 void HybridDynamics<Scalar, Policy>::layoutColumns(const AccelerationConstraints<Scalar>& constraints) {
   const int sets = static_cast<int>(constraints.size());
-  set_order_.resize(sets);
-  set_offset_.resize(sets + 1);
+  set_count_ = sets;
   int offset = 0;
   for (int k = 0; k < sets; ++k) {
     set_order_[k] = k;
@@ -260,8 +265,8 @@ void HybridDynamics<Scalar, Policy>::layoutColumns(const AccelerationConstraints
     for (int b = a; b > 0 && body_of(set_order_[b - 1]) > body_of(set_order_[b]); --b)
       std::swap(set_order_[b - 1], set_order_[b]);
   int c = 0;
-  for (int k : set_order_)
-    for (int j = 0; j < constraints[k].directions.cols(); ++j, ++c) {
+  for (int s = 0; s < sets; ++s)
+    for (int k = set_order_[s], j = 0; j < constraints[k].directions.cols(); ++j, ++c) {
       column_body_[c] = body_of(k);
       column_user_[c] = set_offset_[k] + j;
       set_of_column_[c] = k;
@@ -278,14 +283,10 @@ void HybridDynamics<Scalar, Policy>::layoutColumns(const AccelerationConstraints
 template <typename Scalar, typename Policy>
 void HybridDynamics<Scalar, Policy>::loadConstraints(const AccelerationConstraints<Scalar>& constraints,
                                                      const Vector3<Scalar>& gravity) {
-  for (BodyIndex i(0); i < model_.dof(); ++i) {
-    unit_forces_[i].middleCols(col_begin_[i], col_end_[i] - col_begin_[i]).setZero();
-    energy_[i].segment(col_begin_[i], col_end_[i] - col_begin_[i]).setZero();
-  }
-  base_unit_forces_.setZero();
-  base_energy_.setZero();
+  energy_.setZero();
   int c = 0;  // internal column
-  for (int k : set_order_) {
+  for (int s = 0; s < set_count_; ++s) {
+    const int k = set_order_[s];
     const auto& set = constraints[k];
     const BodyIndex body = model_.bodyOfLink(set.link);
     const Transform<Scalar> x = frameInBody(model_, ws_, set.link, set.frame);
@@ -300,12 +301,12 @@ void HybridDynamics<Scalar, Policy>::loadConstraints(const AccelerationConstrain
       const Force<Scalar> a_body = x * a_f;
       Scalar b = set.acceleration_energy[row] + dot(a_base, a_body);
       if (set.kind == AccelerationKind::Classical) b -= a_f.linear().dot(classical);
-      columns_body_.col(c) = a_body.toVector();
       // Rigid with the base (body −1): Aᵀ a = 0 always; L has a zero row, and r = −b is what is left.
-      (body == kRootBody ? base_unit_forces_ : unit_forces_[body]).col(c) = a_body.toVector();
+      columns_root_.col(c) = (body == kRootBody ? a_body : ws_.x_base[body] * a_body).toVector();
       b_spatial_[c] = b;
     }
   }
+  unit_forces_ = columns_root_;
 }
 
 template <typename Scalar, typename Policy>
@@ -316,34 +317,35 @@ void HybridDynamics<Scalar, Policy>::inwardStep(BodyIndex i, const ConstVectorRe
   w_.col(i).setZero();
   const int cb = col_begin_[i], cc = col_end_[i] - col_begin_[i];
   if (cc == 0) return;
-  // w_i = A_iᵀ S_i: S is one axis, in the linear half of a prismatic joint, else the angular half.
-  const Vector3<Scalar>& axis = model_.bodyJointAxis(i);
-  const int half = model_.bodyJointType(i) == JointType::Prismatic ? 0 : 3;
-  Matrix6X<Scalar>& a_i = unit_forces_[i];
-  for (int c = cb; c < cb + cc; ++c) w_(c, i) = axis.dot(a_i.col(c).template segment<3>(half));
+  // S_i, U_i / D_i and c_i in root coordinates (three transforms per joint), so that the columns need
+  // none: w_i = A_iᵀ S_i, A^a_i = A_i − (U_i / D_i) w_iᵀ (what the parent sees, already in its
+  // coordinates) and e += A^aᵀ c_i + w_i u_i / D_i are a product, a rank-one update and a product.
+  const Transform<Scalar>& x = ws_.x_base[i];
   const Scalar d_inv = Scalar(1) / ws_.d[i];
-  policy_.rankUpdate(w_.col(i).segment(cb, cc), d_inv, cb);
-  // A^a = A − (U/D) wᵀ, the energy the subtree's constraints see through this joint, and both
-  // handed to the parent (columns transformed as forces, X* A^a).
-  const BodyIndex p = model_.parent(i);
-  const Vector6<Scalar> u_over_d = ws_.u_force[i].toVector() * d_inv;
+  subspace_root_[i] = x * model_.motionSubspace(i);
+  const Vector6<Scalar> s_root = subspace_root_[i].toVector();
+  const Vector6<Scalar> u_over_d = (x * ws_.u_force[i]).toVector() * d_inv;
+  const Vector6<Scalar> c_root = (x * ws_.c[i]).toVector();
   const Scalar u_scaled = ws_.u[i] * d_inv;
-  const Motion<Scalar>& c_i = ws_.c[i];
-  const Matrix3<Scalar>& r = ws_.x_parent[i].rotation();
-  const Vector3<Scalar>& pos = ws_.x_parent[i].translation();
-  Matrix6X<Scalar>& a_parent = p == kRootBody ? base_unit_forces_ : unit_forces_[p];
-  VectorX<Scalar>& e_parent = p == kRootBody ? base_energy_ : energy_[p];
+  // A pairing at the level of its own rounding (|w| ≤ 32 ε |S| |A_c|) is zero: in root coordinates a
+  // direction orthogonal to the joint axis gives 1e-17 where body coordinates gave an exact 0, and
+  // the policies (LDLᵀ without pivoting above all) must see the zero to skip it.
+  using Literal = typename Eigen::NumTraits<Scalar>::Literal;  // a plain number also for AutoDiff
+  const Literal noise = Literal(32) * std::numeric_limits<Literal>::epsilon();
+  const Scalar noise_squared = s_root.squaredNorm() * (noise * noise);
+  // Column by column with fixed-size 6-vectors: a few packets each, where a dynamic-size product of
+  // these small blocks costs more in dispatch than in arithmetic.
   for (int c = cb; c < cb + cc; ++c) {
-    auto column = a_i.col(c);
-    column -= u_over_d * w_(c, i);
-    const Scalar e = energy_[i][c] + c_i.linear().dot(column.template head<3>()) +
-                     c_i.angular().dot(column.template tail<3>()) + w_(c, i) * u_scaled;
-    energy_[i][c] = e;
-    e_parent[c] += e;
-    const Vector3<Scalar> linear = r * column.template head<3>();
-    a_parent.col(c).template head<3>() += linear;
-    a_parent.col(c).template tail<3>() += r * column.template tail<3>() + pos.cross(linear);
+    auto column = unit_forces_.col(c);
+    Scalar w_c = s_root.dot(column);
+    if (w_c * w_c <= noise_squared * column.squaredNorm()) zeroValue(w_c);
+    column -= u_over_d * w_c;
+    const Scalar e = c_root.dot(column) + w_c * u_scaled;
+    matchDerivativeSize(energy_[c], e);  // AutoDiff: the zeros set by loadConstraints take e's size
+    energy_[c] += e;
+    w_(c, i) = w_c;
   }
+  policy_.rankUpdate(w_.col(i).segment(cb, cc), d_inv, cb);
 }
 
 // L ν = A_0ᵀ a_0 + e_0 − b'.
@@ -352,7 +354,7 @@ void HybridDynamics<Scalar, Policy>::solveAtBase(const Vector3<Scalar>& gravity)
   const Motion<Scalar> a_base(-gravity, Vector3<Scalar>::Zero());
   policy_.compute();
   for (int c = 0; c < m_; ++c)
-    rhs_[c] = dot(a_base, Force<Scalar>::fromVector(base_unit_forces_.col(c))) + base_energy_[c] - b_spatial_[c];
+    rhs_[c] = dot(a_base, Force<Scalar>::fromVector(unit_forces_.col(c))) + energy_[c] - b_spatial_[c];
   policy_.solve(rhs_, nu_internal_);
 }
 
@@ -368,18 +370,22 @@ void HybridDynamics<Scalar, Policy>::outwardSweep(const Vector3<Scalar>& gravity
   detail::removeGravity(model_, ws_, gravity);
 }
 
-// The wrenches −A ν on the bodies, accumulated inward and projected on S.
+// The wrenches −A ν on the bodies, accumulated inward in root coordinates and projected on S.
 template <typename Scalar, typename Policy>
 void HybridDynamics<Scalar, Policy>::constraintTorques() {
   const int n = model_.dof();
   for (int i = 0; i < n; ++i) body_constraint_force_[i] = Force<Scalar>();
   for (int c = 0; c < m_; ++c)
     if (column_body_[c] != kRootBody)
-      body_constraint_force_[column_body_[c]] -= Force<Scalar>::fromVector(columns_body_.col(c)) * nu_internal_[c];
+      body_constraint_force_[column_body_[c]] -= Force<Scalar>::fromVector(columns_root_.col(c)) * nu_internal_[c];
   for (BodyIndex i(n - 1); i >= 0; --i) {
-    tau_constraint_[i] = dot(model_.motionSubspace(i), body_constraint_force_[i]);
+    if (col_end_[i] == col_begin_[i]) {  // no constraint below: no force either
+      tau_constraint_[i] = Scalar(0);
+      continue;
+    }
+    tau_constraint_[i] = dot(subspace_root_[i], body_constraint_force_[i]);
     const BodyIndex p = model_.parent(i);
-    if (p != kRootBody) body_constraint_force_[p] += ws_.x_parent[i] * body_constraint_force_[i];
+    if (p != kRootBody) body_constraint_force_[p] += body_constraint_force_[i];
   }
 }
 

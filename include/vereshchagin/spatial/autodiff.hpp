@@ -32,4 +32,9 @@ void matchDerivativeSize(AutoDiffScalar<D>& x, const AutoDiffScalar<D>& like) {
     x.derivatives().setZero();
   }
 }
+/// vereshchagin::zeroValue for AutoDiff: the value only.
+template <typename D>
+void zeroValue(AutoDiffScalar<D>& x) {
+  x.value() = 0;
+}
 }  // namespace Eigen

@@ -23,6 +23,13 @@ template <typename Scalar> using Matrix6X = Eigen::Matrix<Scalar, 6, Eigen::Dyna
 template <typename Scalar>
 void matchDerivativeSize(Scalar& /*x*/, const Scalar& /*like*/) {}
 
+/// Sets the value of x to zero. For AutoDiff (overloaded in spatial/autodiff.hpp) the derivatives stay:
+/// a value flushed as rounding noise keeps its sensitivity, and its derivative vector its size.
+template <typename Scalar>
+void zeroValue(Scalar& x) {
+  x = Scalar(0);
+}
+
 /// matchDerivativeSize for every entry of a matrix (nothing at all for arithmetic scalars).
 template <typename Derived, typename Scalar>
 void matchDerivativeSizes(Eigen::DenseBase<Derived>& m, const Scalar& like) {
