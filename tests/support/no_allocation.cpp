@@ -20,7 +20,13 @@
 #endif
 
 #if defined(VERESHCHAGIN_TEST_SANITIZER_MALLOC)
+#if __has_include(<sanitizer/allocator_interface.h>)
 #include <sanitizer/allocator_interface.h>
+#else
+// Debian's gcc ships the sanitizer runtimes but not their headers: the hook as the runtime declares it.
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*, std::size_t),
+                                                         void (*free_hook)(const volatile void*));
+#endif
 #elif defined(__GLIBC__)
 #define VERESHCHAGIN_TEST_INTERPOSE_MALLOC 1
 #endif
@@ -34,7 +40,9 @@ void count() noexcept { g_allocations.fetch_add(1, std::memory_order_relaxed); }
 #if defined(VERESHCHAGIN_TEST_SANITIZER_MALLOC)
 // Every allocation of the sanitizer's allocator (operator new goes through std::malloc below).
 void countingMallocHook(const volatile void*, std::size_t) { count(); }
-const int g_hook_installed = __sanitizer_install_malloc_and_free_hooks(countingMallocHook, nullptr);
+void ignoringFreeHook(const volatile void*) {}
+// Both hooks must be given: with a null one the runtime installs neither and returns 0.
+const int g_hook_installed = __sanitizer_install_malloc_and_free_hooks(countingMallocHook, ignoringFreeHook);
 constexpr bool kMallocCounted = true;
 #elif defined(VERESHCHAGIN_TEST_INTERPOSE_MALLOC)
 constexpr bool kMallocCounted = true;
