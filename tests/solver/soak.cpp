@@ -7,7 +7,7 @@
 //
 //   vereshchagin_soak [solves = 10000] [seed = 1]
 //
-// ctest runs it with 10,000 solves (solver.soak_10000); the session note reports a run of 10⁶.
+// ctest runs it with 10,000 solves (solver.soak_10000); run it by hand with 10⁶ (about 40 s on one core).
 
 #include <chrono>
 #include <cstdio>
