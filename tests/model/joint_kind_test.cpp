@@ -53,7 +53,9 @@ TEST(JointKind, DisplacementEqualsTheGeneralFormula) {
           EXPECT_LE((special.translation() - general.translation()).cwiseAbs().maxCoeff(), 4e-16)
               << jointTypeName(type) << " axis " << axis.transpose() << " q " << q;
           // And it moved: a rotation turns the columns other than k, a shift moves the origin along column k.
-          if (q != 0.0) EXPECT_FALSE(special.isApprox(placement, 1e-9));
+          if (q != 0.0) {
+            EXPECT_FALSE(special.isApprox(placement, 1e-9));
+          }
         }
 }
 
