@@ -148,7 +148,12 @@ void checkNoLoops(const std::string& source, const ElementOrder& order) {
     const auto& [parent, child] = order.joint_links[j];
     if (!parent.empty() && parent == child)
       throw UrdfError(source, "joint '" + order.joints[j] + "' connects link '" + parent + "' to itself");
-    if (!child.empty()) parent_joint.emplace(child, j);
+    if (child.empty()) continue;
+    // (urdfdom leaks the tree when a second parent closes a loop: refused here, with the builder's words)
+    const auto [it, first] = parent_joint.emplace(child, j);
+    if (!first)
+      throw UrdfError(source, "link '" + child + "' has two parent joints, '" + order.joints[it->second] + "' and '" +
+                                  order.joints[j] + "'");
   }
   // Walk up from every link; a walk that meets a link of its own path has found a cycle.
   std::map<std::string, int> state;  // 1: on the current path, 2: done (leads to a root)

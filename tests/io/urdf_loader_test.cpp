@@ -448,6 +448,7 @@ TEST(urdf_malformed, EveryFileProducesItsSpecificError) {
       {"massless_leaf.urdf", {"joint 'joint_1' moves no mass"}},
       {"self_loop.urdf", {"joint 'loop' connects link 'link_1' to itself"}},
       {"joint_cycle.urdf", {"'joint_2'", "'joint_3'", "form a cycle"}},
+      {"second_parent_loop.urdf", {"link 'link_1' has two parent joints, 'joint_1' and 'joint_3'"}},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.file);
