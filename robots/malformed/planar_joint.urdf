@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- NEGATIVE TEST: joint slider_plane is of type planar (unsupported) -->
+<!-- NEGATIVE TEST: joint slider_plane is planar with a zero axis (a planar joint's axis is its plane's normal) -->
 <robot name="planar_joint">
   <link name="base_link"/>
   <link name="link_1">
@@ -13,6 +13,6 @@
     <parent link="base_link"/>
     <child link="link_1"/>
     <origin xyz="0 0 0.1" rpy="0 0 0"/>
-    <axis xyz="0 0 1"/>
+    <axis xyz="0 0 0"/>
   </joint>
 </robot>

@@ -27,7 +27,7 @@ SolveResult solveTask(const SolveOptions& options);
 SolveResult solveTask(const Task& task, const Model<double>& full, const SolveOptions& options);
 
 int solveCommand(const SolveOptions& options);
-int infoCommand(const std::string& urdf_path, bool allow_nonphysical_inertia);
+int infoCommand(const std::string& urdf_path, bool allow_nonphysical_inertia, RootJoint base = RootJoint::Fixed);
 int demoCommand();
 int spatialCommand();
 

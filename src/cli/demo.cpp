@@ -1,5 +1,6 @@
 // `vereshchagin demo` (the KUKA LWR walked into its stretched singularity, then a two-armed torso — a
-// tree — with both grippers constrained and one arm walked into a singular pose) and
+// tree — with both grippers constrained and one arm walked into a singular pose, then the stretched
+// KUKA on a fixed, a planar and a floating base) and
 // `vereshchagin spatial` (a worked Plücker-transform example; also the demo of a build without URDF
 // support).
 
@@ -39,9 +40,9 @@ std::string findRobot(const std::string& name) {
   return "robots/" + name;
 }
 
-Model<double> loadDemoRobot(const std::string& path) {
+Model<double> loadDemoRobot(const std::string& path, RootJoint base = RootJoint::Fixed) {
   try {
-    return loadUrdfFile(path);
+    return loadUrdfFile(path, base);
   } catch (const ModelError& e) {
     throw InputError(e.what());
   }
@@ -146,6 +147,40 @@ int torsoDemo() {
               "set (by its link) and the lost direction in the set's frame.\n");
   return 0;
 }
+
+// The stretched KUKA (q = 0, six constraints on link_7) on a fixed, a planar and a floating base
+// (model/root_joint.hpp): the base's own freedoms give back the directions the arm alone has lost.
+int baseDemo() {
+  const std::string path = findRobot("kuka_lwr.urdf");
+  std::printf("\n\nThe stretched KUKA LWR (q = 0, arm vertical) holding link_7 still in all six directions,\n"
+              "on three bases: what each base gives back of what the arm alone has lost.\n");
+  const Vector3<double> gravity(0, 0, -9.81);
+  const char* why[] = {
+      "the arm alone: along itself (linear z), across the plane its joints 2/4/6 swing in (linear y), and\n"
+      "    turning about x",
+      "the base slides in x and y and turns about z: sideways (linear y) comes back; along the vertical arm\n"
+      "    (linear z) and turning about x still need a motion no joint has",
+      "a free-flying base can move the whole robot in every direction: nothing is lost"};
+  int k = 0;
+  for (RootJoint base : {RootJoint::Fixed, RootJoint::Planar, RootJoint::FreeFlyer}) {
+    const Model<double> model = loadDemoRobot(path, base);
+    const AccelerationConstraints<double> task{holdStill(model.linkIndex("link_7"), 0, 6)};
+    HybridDynamics<double, Svd<double>> solver(model, 6);
+    const VectorX<double> q = neutralConfiguration(model);
+    const VectorX<double> zero = VectorX<double>::Zero(model.nv());
+    if (!solver.compute(q, zero, zero, gravity, {}, task).ok()) throw std::logic_error("the solver rejected the demo task");
+    const SingularityReport<double> report = singularityReport(solver, task);
+    std::printf("\n  %-8s base: %d DoF (nq = %d), rank %d of 6, %s\n", rootJointName(base), model.nv(), model.nq(),
+                report.rank, couplingStatusName(report.status));
+    std::printf("    lost directions: %s\n", lostOnSet(report, 0).c_str());
+    std::printf("    (%s)\n", why[k++]);
+    std::printf("    max |nu| %.4g, max |qdd| %.4g, max |unmet| %.3g\n", solver.constraintForces().cwiseAbs().maxCoeff(),
+                solver.jointAccelerations().cwiseAbs().maxCoeff(), solver.unmet().cwiseAbs().maxCoeff());
+  }
+  std::printf("\nThe diagnostics say where the lost directions went: the workspace singularity of the arm is\n"
+              "a singularity of the arm on its base, and a mobile base removes the part of it that it can move.\n");
+  return 0;
+}
 #endif
 
 }  // namespace
@@ -167,8 +202,9 @@ int spatialCommand() {
 int demoCommand() {
   std::printf("vereshchagin %s demo\n\n", VERESHCHAGIN_VERSION_STRING);
 #ifdef VERESHCHAGIN_HAVE_URDF
-  const int status = kukaDemo();
-  return status != 0 ? status : torsoDemo();
+  int status = kukaDemo();
+  if (status == 0) status = torsoDemo();
+  return status != 0 ? status : baseDemo();
 #else
   std::printf("(built without URDF support: showing the spatial algebra instead)\n");
   return spatialCommand();

@@ -31,7 +31,7 @@ class Listing {
 
 std::string axisText(const Model<double>& model, JointIndex j) {
   const JointDescription<double>& jd = model.joint(j);
-  if (!isMovable(jd.type)) return "-";
+  if (!isMovable(jd.type) || jd.type == JointType::Floating || jd.type == JointType::Spherical) return "-";
   const Vector3<double>& a = jd.axis;
   return format("[%.4g %.4g %.4g]", a[0] == 0.0 ? 0.0 : a[0], a[1] == 0.0 ? 0.0 : a[1], a[2] == 0.0 ? 0.0 : a[2]);
 }
@@ -46,6 +46,9 @@ void summary(Listing& out, const Model<double>& model, const std::string& urdf_p
   out.line("root link    " + model.rootLinkName());
   out.line("tip links    " + tips);
   out.line(format("DoF          %d", model.dof()));
+  if (model.nq() != model.dof() || model.movableJointCount() != model.dof())
+    out.line(format("nq, nv       %d, %d (q has quaternions or multi-DoF joints; qd, qdd and tau have nv)", model.nq(),
+                    model.nv()));
   out.line(format("total mass   %.6g kg (moving: %.6g kg)", model.totalMass(), moving));
   out.line();
 }
@@ -68,34 +71,46 @@ void linkTable(Listing& out, const Model<double>& model) {
   out.line();
 }
 
+/// The joint's place in q (and in q̇ after a slash when the two differ), "-" for a fixed joint.
+std::string coordinateText(const Model<double>& model, JointIndex j) {
+  const JointDescription<double>& jd = model.joint(j);
+  if (!isMovable(jd.type)) return "-";
+  if (model.nq() == model.nv() && jointVelocitySize(jd.type) == 1) return format("%d", model.bodyOfJoint(j).value());
+  return format("%d/%d", model.configurationIndexOfJoint(j), model.bodyOfJoint(j).value());
+}
+
 void jointTable(Listing& out, const Model<double>& model) {
-  std::size_t joint_width = 5, relation_width = 15, axis_width = 4;
+  std::size_t q_width = 2, joint_width = 5, relation_width = 15, axis_width = 4;
   for (JointIndex j(0); j < model.jointCount(); ++j) {
     const JointDescription<double>& jd = model.joint(j);
+    q_width = std::max(q_width, coordinateText(model, j).size());
     joint_width = std::max(joint_width, jd.name.size());
     relation_width = std::max(relation_width, jd.parent.size() + jd.child.size() + 4);
     axis_width = std::max(axis_width, axisText(model, j).size());
   }
-  out.line(format("joints (%d, model order; q = position in q, qd, tau and every joint array)", model.jointCount()));
-  out.line("  q   " + pad("joint", joint_width + 2) + pad("type", 12) + pad("parent -> child", relation_width + 2) +
-           pad("axis", axis_width + 2) + format("%11s %11s %11s %11s", "lower", "upper", "velocity", "effort"));
+  out.line(format("joints (%d, model order; q = position in q, qd, tau and every joint array", model.jointCount()) +
+           std::string(model.nq() == model.nv() && model.movableJointCount() == model.nv()
+                           ? ")"
+                           : "; q/v = where the joint's entries start in q and in qd, qdd, tau)"));
+  out.line("  " + pad("q", q_width + 2) + pad("joint", joint_width + 2) + pad("type", 12) +
+           pad("parent -> child", relation_width + 2) + pad("axis", axis_width + 2) +
+           format("%11s %11s %11s %11s", "lower", "upper", "velocity", "effort"));
   for (JointIndex j(0); j < model.jointCount(); ++j) {
     const JointDescription<double>& jd = model.joint(j);
-    std::string q = "-", limits;
-    if (isMovable(jd.type)) {
-      q = format("%d", model.bodyOfJoint(j).value());
+    std::string limits;
+    if (isMovable(jd.type))
       limits = format("%11s %11s %11s %11s", limit(jd.limits.lower).c_str(), limit(jd.limits.upper).c_str(),
                       limit(jd.limits.velocity).c_str(), limit(jd.limits.effort).c_str());
-    }
-    out.line("  " + pad(q, 4) + pad(jd.name, joint_width + 2) + pad(jointTypeName(jd.type), 12) +
-             pad(jd.parent + " -> " + jd.child, relation_width + 2) + pad(axisText(model, j), axis_width + 2) + limits);
+    out.line("  " + pad(coordinateText(model, j), q_width + 2) + pad(jd.name, joint_width + 2) +
+             pad(jointTypeName(jd.type), 12) + pad(jd.parent + " -> " + jd.child, relation_width + 2) +
+             pad(axisText(model, j), axis_width + 2) + limits);
   }
 }
 
 }  // namespace
 
-int infoCommand(const std::string& urdf_path, bool allow_nonphysical_inertia) {
-  const Model<double> model = loadRobot(urdf_path, allow_nonphysical_inertia);
+int infoCommand(const std::string& urdf_path, bool allow_nonphysical_inertia, RootJoint base) {
+  const Model<double> model = loadRobot(urdf_path, allow_nonphysical_inertia, base);
   Listing out;
   summary(out, model, urdf_path);
   linkTable(out, model);

@@ -23,10 +23,11 @@ const char* const kUsage =
     "                              solve one instant of a hybrid-dynamics task (task and result\n"
     "                              files: docs/task-format.md; TASK.json '-' reads standard input);\n"
     "                              the result is JSON on stdout, or a readable report with --format text\n"
-    "       vereshchagin info ROBOT.urdf [--allow-nonphysical-inertia]\n"
+    "       vereshchagin info ROBOT.urdf [--base fixed|floating|planar] [--allow-nonphysical-inertia]\n"
     "                              root, tips, DoF, masses, links and joints of a robot\n"
     "       vereshchagin demo      walk the KUKA LWR, then a two-armed torso, into singularities and\n"
-    "                              show what the report detects (which constraint set lost what)\n"
+    "                              show what the report detects (which constraint set lost what);\n"
+    "                              then the stretched KUKA on a fixed, a planar and a floating base\n"
     "       vereshchagin spatial   a worked Plücker-transform example\n"
     "       vereshchagin --version print the version\n"
     "       vereshchagin --help    print this help\n"
@@ -34,6 +35,8 @@ const char* const kUsage =
     "  --policy P                  how the coupling matrix is factored (overrides the task's \"policy\";\n"
     "                              default svd)\n"
     "  --format F                  json (default) or text\n"
+    "  --base B                    info: the joint between the world and the root link (default fixed;\n"
+    "                              a task says it with its \"base\" key)\n"
     "  --allow-nonphysical-inertia load inertias that no rigid body has (e.g. KDL's LWR numbers)\n"
     "exit status: 0 solved (also when singular), 2 bad input or usage, 1 internal failure\n";
 
@@ -41,6 +44,7 @@ const char* const kUsage =
 struct Arguments {
   std::vector<std::string> positional;
   std::string policy, format;
+  RootJoint base = RootJoint::Fixed;
   bool allow_nonphysical_inertia = false;
 };
 
@@ -64,6 +68,15 @@ Arguments parseArguments(const std::vector<std::string>& args, bool solve_option
     } else if (solve_options && name == "--policy") {
       a.policy = value();
       if (!policyKindFromName(a.policy)) throw UsageError("--policy: unknown policy '" + a.policy + "' (expected svd, ldlt or rrqr)");
+    } else if (!solve_options && name == "--base") {
+      const std::string b = value();
+      bool known = false;
+      for (RootJoint r : {RootJoint::Fixed, RootJoint::FreeFlyer, RootJoint::Planar})
+        if (b == rootJointName(r)) {
+          a.base = r;
+          known = true;
+        }
+      if (!known) throw UsageError("--base: unknown base '" + b + "' (expected fixed, floating or planar)");
     } else if (solve_options && name == "--format") {
       a.format = value();
       if (a.format != "json" && a.format != "text")
@@ -103,7 +116,7 @@ int run(const std::vector<std::string>& args) {
     std::fprintf(stderr, "vereshchagin %s: this build has no URDF support (VERESHCHAGIN_WITH_URDF=OFF)\n", command.c_str());
     return 1;
 #else
-    if (!solve) return infoCommand(a.positional[0], a.allow_nonphysical_inertia);
+    if (!solve) return infoCommand(a.positional[0], a.allow_nonphysical_inertia, a.base);
     SolveOptions options;
     options.urdf_path = a.positional[0];
     options.task_path = a.positional[1];

@@ -17,9 +17,10 @@ std::string withInertiaHint(const std::string& message) {
 
 }  // namespace
 
-Model<double> loadRobot(const std::string& path, bool allow_nonphysical_inertia) {
+Model<double> loadRobot(const std::string& path, bool allow_nonphysical_inertia, RootJoint base) {
   try {
     UrdfOptions options;
+    options.root_joint = base;
     options.build.require_physical_inertia = !allow_nonphysical_inertia;
     return loadUrdfFile(path, options);
   } catch (const UrdfError& e) {

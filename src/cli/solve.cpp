@@ -10,6 +10,7 @@
 #include "robot.hpp"
 #include "task_io.hpp"
 #include "text_util.hpp"
+#include "vereshchagin/algorithms/configuration.hpp"
 #include "vereshchagin/precompiled.hpp"  // the solvers and reports for double come from vereshchagin::precompiled
 
 namespace vereshchagin::cli {
@@ -50,6 +51,22 @@ Model<double> taskModel(const Task& task, const Model<double>& full, const Solve
   }
 }
 
+/// taskModel on the base the task asks for (model/root_joint.hpp).
+Model<double> taskModelOnBase(const Task& task, const Model<double>& full, const SolveOptions& options,
+                              std::string& description) {
+  const Model<double> model = taskModel(task, full, options, description);
+  const RootJoint base = task.base.value_or(RootJoint::Fixed);
+  if (base == RootJoint::Fixed) return model;
+  BuildOptions build;
+  build.require_physical_inertia = !options.allow_nonphysical_inertia;
+  description += std::string(" on a ") + rootJointName(base) + " base";
+  try {
+    return withRootJoint(model, base, build);
+  } catch (const ModelError& e) {
+    failInput(task.source, "base", e.what());
+  }
+}
+
 /// Resolves names and joint arrays against the task's model; every failure names the field.
 class Resolver {
  public:
@@ -62,14 +79,41 @@ class Resolver {
     if (full_.hasLink(name)) failInput(task_.source, field, "link '" + name + "' is not part of " + description_);
     failInput(task_.source, field, "unknown link '" + name + "' (not in " + urdf_path_ + ")");
   }
+  /// q̇, τ or the rotor inertias: one number per velocity coordinate (nv); zeros when absent.
   VectorX<double> jointArray(const std::optional<std::vector<double>>& values, const std::string& field) const {
-    const int n = model_.dof();
+    const int n = model_.nv();
     if (!values) return VectorX<double>::Zero(n);
     if (static_cast<int>(values->size()) != n)
       failInput(task_.source, field,
-                "expected " + count(n, "number") + ", got " + std::to_string(values->size()) + " (one per movable joint of " +
+                "expected " + count(n, "number") + ", got " + std::to_string(values->size()) + " (" +
+                    (model_.nq() == n ? std::string("one per movable joint of ") : std::string("one per velocity coordinate of ")) +
                     description_ + ")");
     return Eigen::Map<const VectorX<double>>(values->data(), n);
+  }
+  /// q: nq numbers (quaternions of unit norm within kQuaternionNormTolerance); the neutral
+  /// configuration when absent.
+  VectorX<double> configuration(const std::optional<std::vector<double>>& values) const {
+    const int n = model_.nq();
+    if (!values) return neutralConfiguration(model_);
+    if (static_cast<int>(values->size()) != n)
+      failInput(task_.source, "q",
+                "expected " + count(n, "number") + ", got " + std::to_string(values->size()) + " (" +
+                    (n == model_.nv() ? std::string("one per movable joint of ")
+                                      : std::string("one per configuration coordinate of ")) +
+                    description_ + ")");
+    const VectorX<double> q = Eigen::Map<const VectorX<double>>(values->data(), n);
+    for (JointIndex j(0); j < model_.jointCount(); ++j) {
+      const JointType type = model_.joint(j).type;
+      if (!hasQuaternion(type)) continue;
+      const int k = model_.configurationIndexOfJoint(j) + quaternionOffset(type);
+      const double norm = q.segment<4>(k).norm();
+      if (!(std::abs(norm - 1.0) <= kQuaternionNormTolerance))
+        failInput(task_.source, "q",
+                  "entries " + std::to_string(k) + " to " + std::to_string(k + 3) + " (the quaternion qw, qx, qy, qz of joint '" +
+                      model_.joint(j).name + "') have norm " + format("%.9g", norm) +
+                      ": a unit quaternion is needed (within 1e-6; nothing is normalised beyond that)");
+    }
+    return q;
   }
 
  private:
@@ -82,9 +126,9 @@ class Resolver {
 
 Problem resolveProblem(const Task& task, const SolveOptions& options, const Model<double>& full) {
   std::string description;
-  Problem p{taskModel(task, full, options, description), {}, {}, {}, {}, {}};
+  Problem p{taskModelOnBase(task, full, options, description), {}, {}, {}, {}, {}};
   const Resolver resolve(task, options.urdf_path, full, p.model, description);
-  p.q = resolve.jointArray(task.q, "q");
+  p.q = resolve.configuration(task.q);
   p.qd = resolve.jointArray(task.qd, "qd");
   p.tau = resolve.jointArray(task.tau, "tau");
   if (task.rotor_inertia) {
@@ -159,6 +203,8 @@ void solveWith(const Problem& p, const Task& task, const std::string& urdf_path,
   if (!status.ok()) failSolve(status, p, task, urdf_path);
   const Model<double>& model = p.model;
   r.joints = model.jointNames();
+  r.configuration_names = model.configurationNames();
+  r.movable_joints = model.movableJointNames();
   r.qdd = solver.jointAccelerations();
   r.tau_constraint = solver.tauConstraint();
   r.tau_command = p.tau + r.tau_constraint;
@@ -188,6 +234,7 @@ SolveResult solveTask(const Task& task, const Model<double>& full, const SolveOp
   r.task_path = task.source;
   r.root = task.root.value_or(full.rootLinkName());
   r.tip = task.tip.value_or("");
+  r.base = rootJointName(task.base.value_or(RootJoint::Fixed));
   r.q.assign(p.q.data(), p.q.data() + p.q.size());
   r.qd.assign(p.qd.data(), p.qd.data() + p.qd.size());
   r.tau.assign(p.tau.data(), p.tau.data() + p.tau.size());

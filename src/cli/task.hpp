@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "vereshchagin/model/reference_frame.hpp"
+#include "vereshchagin/model/root_joint.hpp"
 #include "vereshchagin/spatial/types.hpp"
 
 namespace vereshchagin::cli {
@@ -52,6 +53,7 @@ struct TaskConstraint {
 struct Task {
   std::string source;  ///< the file name as given (used in every message)
   std::optional<std::string> root, tip;
+  std::optional<RootJoint> base;  ///< "base": the joint between the world and the model's root link
   Vector3<double> gravity = Vector3<double>(0.0, 0.0, -9.81);
   std::optional<std::vector<double>> q, qd, tau, rotor_inertia;
   std::vector<TaskWrench> external_wrenches;
@@ -64,10 +66,13 @@ struct SolveResult {
   // The problem, for the text report.
   std::string urdf_path, task_path;
   std::string root, tip;  ///< tip empty: the whole tree below root
+  std::string base = "fixed";
   std::vector<double> q, qd, tau;
+  std::vector<std::string> configuration_names;  ///< the entries of q (nq of them)
+  std::vector<std::string> movable_joints;       ///< one per entry of rank_by_joint
   std::vector<TaskConstraint> constraints;
 
-  std::vector<std::string> joints;
+  std::vector<std::string> joints;  ///< the velocity coordinates (q̇, q̈, τ), nv of them
   std::string policy;
   VectorX<double> qdd, tau_constraint, tau_command, nu;
 

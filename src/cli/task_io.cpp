@@ -343,9 +343,15 @@ Task parseTask(const std::string& text, const std::string& source) {
   task.source = source;
   if (!doc.is_object()) c.fail("", "expected a JSON object (the task) at the top level, got " + typeName(doc));
   c.onlyKnownKeys(doc, "",
-                  {"root", "tip", "gravity", "q", "qd", "tau", "rotor_inertia", "external_wrenches", "constraints", "policy"});
+                  {"root", "tip", "base", "gravity", "q", "qd", "tau", "rotor_inertia", "external_wrenches", "constraints", "policy"});
   if (const Json* v = c.optional(doc, "root")) task.root = c.string(*v, "root", "a link name");
   if (const Json* v = c.optional(doc, "tip")) task.tip = c.string(*v, "tip", "a link name");
+  if (const Json* v = c.optional(doc, "base")) {
+    const std::string name = c.string(*v, "base", "fixed, floating or planar");
+    for (RootJoint r : {RootJoint::Fixed, RootJoint::FreeFlyer, RootJoint::Planar})
+      if (name == rootJointName(r)) task.base = r;
+    if (!task.base) c.fail("base", "unknown base '" + name + "' (expected fixed, floating or planar)");
+  }
   if (const Json* v = c.optional(doc, "gravity")) {
     const std::vector<double> g = c.numbers(*v, "gravity", 3, "[gx, gy, gz] in the root frame");
     task.gravity = Vector3<double>(g[0], g[1], g[2]);
@@ -451,6 +457,13 @@ std::string resultToJson(const SolveResult& r) {
   sing["lost_in_words"] = std::move(words);
   sing["thresholds"] = Json{{"lost", s.threshold_lost}, {"near_singular", s.threshold_near_singular}};
   j["singularity"] = std::move(sing);
+  // Extensions, only for a model with multi-DoF joints or a moving base: fixed-base results keep
+  // exactly their fields.
+  if (r.base != "fixed" || r.configuration_names != r.joints) {
+    j["base"] = r.base;
+    j["configuration"] = r.configuration_names;
+    j["movable_joints"] = r.movable_joints;
+  }
   std::string out;
   writePretty(j, out, 0);
   return out + "\n";

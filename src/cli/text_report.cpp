@@ -61,7 +61,9 @@ void headerSection(Report& out, const SolveResult& r) {
   const std::size_t n = r.joints.size();
   out.line("vereshchagin solve: " + r.task_path + " on " + r.urdf_path);
   out.line("  model        " + (r.tip.empty() ? "the tree below " + r.root : "the chain " + r.root + " -> " + r.tip) +
-           format(" (%zu movable joints, %zu links)", n, r.link_accelerations.size()));
+           (r.base == "fixed" ? std::string() : " on a " + r.base + " base") +
+           format(" (%zu movable joints, %zu links)", r.movable_joints.size(), r.link_accelerations.size()) +
+           (r.q.size() == n ? std::string() : format(", nq = %zu, nv = %zu", r.q.size(), n)));
   out.line("  policy       " + r.policy);
   out.line(format("  constraints  %d rows in %zu set%s", r.singularity.constraints, r.constraints.size(),
                   r.constraints.size() == 1 ? "" : "s"));
@@ -72,12 +74,17 @@ void jointSection(Report& out, const SolveResult& r, std::size_t width) {
   out.line("Joints (model order)");
   out.line("  " + pad("joint", width) +
            format(" %12s %12s %12s %12s %12s %12s", "q", "qd", "tau", "qdd", "tau_constr.", "tau_command"));
+  const bool q_per_joint = r.q.size() == r.joints.size();  // else q has quaternions: listed below
   for (std::size_t i = 0; i < r.joints.size(); ++i) {
     const auto k = static_cast<Eigen::Index>(i);
-    out.line("  " + pad(r.joints[i], width) + num(r.q[i]) + num(r.qd[i]) + num(r.tau[i]) + num(r.qdd[k]) +
-             num(r.tau_constraint[k]) + num(r.tau_command[k]));
+    out.line("  " + pad(r.joints[i], width) + (q_per_joint ? num(r.q[i]) : format(" %12s", "")) + num(r.qd[i]) +
+             num(r.tau[i]) + num(r.qdd[k]) + num(r.tau_constraint[k]) + num(r.tau_command[k]));
   }
   out.line("  tau_constr. = tau_constraint: the torques the constraints need on top of tau (tau_command = tau + it)");
+  if (!q_per_joint) {
+    out.line("  q (" + count(static_cast<long>(r.q.size()), "number") + ", base " + r.base + "):");
+    for (std::size_t i = 0; i < r.q.size(); ++i) out.line("    " + pad(r.configuration_names[i], width) + num(r.q[i]));
+  }
   out.line();
 }
 
@@ -139,9 +146,10 @@ void singularitySection(Report& out, const SolveResult& r, std::size_t width) {
   if (s.constraints == 0) return;
   spectrumLines(out, s);
   lostLines(out, s);
-  if (r.joints.empty()) return;
+  if (r.movable_joints.empty()) return;
   out.line("  rank by joint (coupling-matrix rank once the inward sweep has passed the joint)");
-  for (std::size_t i = 0; i < r.joints.size(); ++i) out.line("    " + pad(r.joints[i], width) + format(" %d", s.rank_by_joint[i]));
+  for (std::size_t i = 0; i < r.movable_joints.size(); ++i)
+    out.line("    " + pad(r.movable_joints[i], width) + format(" %d", s.rank_by_joint[i]));
 }
 
 }  // namespace

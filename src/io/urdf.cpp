@@ -247,12 +247,8 @@ JointDescription<double> toJointDescription(const std::string& source, const urd
     case urdf::Joint::CONTINUOUS: d.type = JointType::Continuous; break;
     case urdf::Joint::PRISMATIC: d.type = JointType::Prismatic; break;
     case urdf::Joint::FIXED: d.type = JointType::Fixed; break;
-    case urdf::Joint::PLANAR:
-      throw UrdfError(source, "unsupported joint type 'planar' on joint '" + j.name +
-                                  "' (supported: revolute, continuous, prismatic, fixed)");
-    case urdf::Joint::FLOATING:
-      throw UrdfError(source, "unsupported joint type 'floating' on joint '" + j.name +
-                                  "' (the model has a fixed base; supported: revolute, continuous, prismatic, fixed)");
+    case urdf::Joint::PLANAR: d.type = JointType::Planar; break;
+    case urdf::Joint::FLOATING: d.type = JointType::Floating; break;
     default:
       throw UrdfError(source, "unsupported joint type on joint '" + j.name + "'");
   }
@@ -260,7 +256,8 @@ JointDescription<double> toJointDescription(const std::string& source, const urd
     throw UrdfError(source, "mimic joints are not supported: joint '" + j.name + "' mimics '" + j.mimic->joint_name +
                                 "' (give it its own coordinate, or remove the <mimic> element)");
   d.origin = toTransform(j.parent_to_joint_origin_transform);
-  if (isMovable(d.type)) d.axis = toVector(j.axis);  // urdfdom already applied the default (1, 0, 0)
+  // urdfdom already applied the default (1, 0, 0); a planar joint's axis is its plane's normal.
+  if (isMovable(d.type)) d.axis = toVector(j.axis);
   if (j.limits) {
     if (d.type == JointType::Revolute || d.type == JointType::Prismatic) {
       d.limits.lower = j.limits->lower;
@@ -310,6 +307,9 @@ Model<double> buildModel(const std::string& source, const std::string& xml, cons
       throw UrdfError(source, "rotor inertia given for joint '" + name + "', which is not a joint of this URDF");
     if (!isMovable(it->type))
       throw UrdfError(source, "rotor inertia given for joint '" + name + "', which is fixed (it has no coordinate)");
+    if (jointVelocitySize(it->type) > 1)
+      throw UrdfError(source, "rotor inertia given for joint '" + name + "', which is " + jointTypeName(it->type) +
+                                  " (rotor inertias apply to one-DoF joints)");
     it->rotor_inertia = d;
   }
 
@@ -317,7 +317,7 @@ Model<double> buildModel(const std::string& source, const std::string& xml, cons
   for (const auto& n : link_names) builder.addLink(n, toInertia(*urdf_model.links_.at(n)));
   for (const auto& j : joints) builder.addJoint(j);
   try {
-    return builder.build(options.build);
+    return withRootJoint(builder.build(options.build), options.root_joint, options.build);
   } catch (const UrdfError&) {
     throw;
   } catch (const ModelError& e) {

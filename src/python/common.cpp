@@ -116,6 +116,14 @@ void throwStatus(const Status& s, const StatusContext& c) {
   const std::string state = c.names.state >= 0 ? "state " + std::to_string(c.names.state) + ": " : "";
   switch (s.error) {
     case InputError::NonFiniteConfiguration: entry(c.names.q, c.q); break;
+    case InputError::NonUnitQuaternion: {
+      const std::string at = c.names.state >= 0 ? "[" + std::to_string(c.names.state) + ", " : "[";
+      double norm2 = 0.0;
+      for (int k = 0; k < 4 && c.q != nullptr; ++k) norm2 += c.q[s.row + k] * c.q[s.row + k];
+      throwValue(std::string(c.names.q) + at + std::to_string(s.row) + ":" + std::to_string(s.row + 4) +
+                 "]: the quaternion (qw, qx, qy, qz) has norm " + numberText(std::sqrt(norm2)) +
+                 ": a unit quaternion is needed (within 1e-6; nothing is normalised beyond that)");
+    }
     case InputError::NonFiniteVelocity: entry(c.names.qd, c.qd); break;
     case InputError::NonFiniteAcceleration: entry(c.names.qdd, c.qdd); break;
     case InputError::NonFiniteTorque: entry(c.names.tau, c.tau); break;

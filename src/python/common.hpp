@@ -67,6 +67,18 @@ AccelerationKind kindFromName(const std::string& name, const std::string& field)
 /// A 1-D array of exactly n numbers ("<field>: expected 7 numbers, got 5 (...)"); finiteness is left
 /// to the algorithms, whose Status names the entry. `what` is the parenthesis after the count.
 DoubleArray vectorArg(py::handle obj, const char* field, Eigen::Index n, const char* what);
+
+/// What q's and qd's lengths are, for vectorArg's messages (the words depend on whether nq = nv).
+inline const char* configurationWhat(const Model<double>& m) {
+  return m.nq() == m.nv() && m.movableJointCount() == m.nv()
+             ? "one per movable joint of the model"
+             : "one per configuration coordinate of the model: Model.configuration_names";
+}
+inline const char* velocityWhat(const Model<double>& m) {
+  return m.nq() == m.nv() && m.movableJointCount() == m.nv()
+             ? "one per movable joint of the model"
+             : "one per velocity coordinate of the model: Model.joint_names";
+}
 inline Eigen::Map<const VectorX<double>> mapVector(const DoubleArray& a) {
   return Eigen::Map<const VectorX<double>>(a.data(), a.size());
 }

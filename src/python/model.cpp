@@ -32,9 +32,18 @@ bool looksLikeXml(const std::string& s) {
   return false;
 }
 
-ModelPtr fromUrdf(py::handle source, bool allow_nonphysical_inertia, py::handle rotor_inertia) {
+/// "fixed", "floating" or "planar".
+RootJoint rootJointArg(const std::string& name, const char* field) {
+  for (RootJoint r : {RootJoint::Fixed, RootJoint::FreeFlyer, RootJoint::Planar})
+    if (name == rootJointName(r)) return r;
+  throwValue(std::string(field) + ": unknown root joint '" + name + "' (expected fixed, floating or planar)");
+}
+
+ModelPtr fromUrdf(py::handle source, bool allow_nonphysical_inertia, py::handle rotor_inertia,
+                  const std::string& root_joint) {
   UrdfOptions options;
   options.build.require_physical_inertia = !allow_nonphysical_inertia;
+  options.root_joint = rootJointArg(root_joint, "root_joint");
   if (!rotor_inertia.is_none()) {
     if (!py::isinstance<py::dict>(rotor_inertia))
       throw py::type_error("rotor_inertia: expected a dict {joint name: inertia}, got " +
@@ -107,6 +116,17 @@ ModelPtr subtree(const PyModel& m, const std::string& root) {
   }
 }
 
+/// The model on another root joint (the task file's "base"): model/root_joint.hpp.
+ModelPtr onBase(const PyModel& m, const std::string& base) {
+  const RootJoint root = rootJointArg(base, "base");
+  if (root == RootJoint::Fixed) return derived(m, m.model, m.description);
+  try {
+    return derived(m, withRootJoint(m.model, root, m.buildOptions()), m.description + " on a " + base + " base");
+  } catch (const ModelError& e) {
+    throwValue(std::string("base: ") + e.what());
+  }
+}
+
 // --- numpy out ------------------------------------------------------------------------------------------
 
 py::array_t<double> toArray(const VectorX<double>& v) {
@@ -140,8 +160,30 @@ StatusContext contextOf(const PyModel& m) {
 
 // --- algorithms ---------------------------------------------------------------------------------------------
 
+py::array_t<double> integrateOf(PyModel& m, py::handle q_obj, py::handle v_obj, double dt) {
+  const DoubleArray q = vectorArg(q_obj, "q", m.model.nq(), configurationWhat(m.model));
+  const DoubleArray v = vectorArg(v_obj, "v", m.model.nv(), velocityWhat(m.model));
+  if (!std::isfinite(dt)) throwValue("dt: not a finite number (" + numberText(dt) + ")");
+  VectorX<double> out(m.model.nq());
+  const Status s = integrate(m.model, mapVector(q), mapVector(v), dt, out);
+  StatusContext c = contextOf(m);
+  c.q = q.data();
+  c.qd = v.data();
+  if (!s.ok()) throwStatus(s, c);
+  return toArray(out);
+}
+
+py::array_t<double> differenceOf(PyModel& m, py::handle q0_obj, py::handle q1_obj) {
+  const DoubleArray q0 = vectorArg(q0_obj, "q0", m.model.nq(), configurationWhat(m.model));
+  const DoubleArray q1 = vectorArg(q1_obj, "q1", m.model.nq(), configurationWhat(m.model));
+  VectorX<double> out(m.model.nv());
+  const Status s = difference(m.model, mapVector(q0), mapVector(q1), out);
+  if (!s.ok()) throwStatus(s, contextOf(m));
+  return toArray(out);
+}
+
 py::array_t<double> fk(PyModel& m, py::handle q_obj, py::handle link) {
-  const DoubleArray q = vectorArg(q_obj, "q", m.model.dof(), "one per movable joint of the model");
+  const DoubleArray q = vectorArg(q_obj, "q", m.model.nq(), configurationWhat(m.model));
   const Status s = forwardKinematics(m.model, m.ws, mapVector(q));
   StatusContext c = contextOf(m);
   c.q = q.data();
@@ -158,7 +200,7 @@ py::array_t<double> fk(PyModel& m, py::handle q_obj, py::handle link) {
 }
 
 py::array_t<double> jacobian(PyModel& m, py::handle q_obj, py::handle link, const std::string& frame) {
-  const DoubleArray q = vectorArg(q_obj, "q", m.model.dof(), "one per movable joint of the model");
+  const DoubleArray q = vectorArg(q_obj, "q", m.model.nq(), configurationWhat(m.model));
   const LinkIndex l = resolveLink(m, link, "link");
   const ReferenceFrame f = frameFromName(frame, "frame");
   StatusContext c = contextOf(m);
@@ -174,9 +216,9 @@ py::array_t<double> jacobian(PyModel& m, py::handle q_obj, py::handle link, cons
 py::array_t<double> rneaOf(PyModel& m, py::handle q_obj, py::handle qd_obj, py::handle qdd_obj, py::handle gravity,
                            py::handle wrenches) {
   const int n = m.model.dof();
-  const DoubleArray q = vectorArg(q_obj, "q", n, "one per movable joint of the model");
-  const DoubleArray qd = vectorArg(qd_obj, "qd", n, "one per movable joint of the model");
-  const DoubleArray qdd = vectorArg(qdd_obj, "qdd", n, "one per movable joint of the model");
+  const DoubleArray q = vectorArg(q_obj, "q", m.model.nq(), configurationWhat(m.model));
+  const DoubleArray qd = vectorArg(qd_obj, "qd", n, velocityWhat(m.model));
+  const DoubleArray qdd = vectorArg(qdd_obj, "qdd", n, velocityWhat(m.model));
   const Vector3<double> g = gravityArg(gravity);
   ResolvedInputs inputs;
   inputs.update(m, py::none(), wrenches);
@@ -193,7 +235,7 @@ py::array_t<double> rneaOf(PyModel& m, py::handle q_obj, py::handle qd_obj, py::
 
 py::array_t<double> crbaOf(PyModel& m, py::handle q_obj) {
   const int n = m.model.dof();
-  const DoubleArray q = vectorArg(q_obj, "q", n, "one per movable joint of the model");
+  const DoubleArray q = vectorArg(q_obj, "q", m.model.nq(), configurationWhat(m.model));
   MatrixX<double> mass(n, n);
   const Status s = crba(m.model, m.ws, mapVector(q), mass);
   StatusContext c = contextOf(m);
@@ -205,9 +247,9 @@ py::array_t<double> crbaOf(PyModel& m, py::handle q_obj) {
 py::array_t<double> abaOf(PyModel& m, py::handle q_obj, py::handle qd_obj, py::handle tau_obj, py::handle gravity,
                           py::handle wrenches) {
   const int n = m.model.dof();
-  const DoubleArray q = vectorArg(q_obj, "q", n, "one per movable joint of the model");
-  const DoubleArray qd = vectorArg(qd_obj, "qd", n, "one per movable joint of the model");
-  const DoubleArray tau = vectorArg(tau_obj, "tau", n, "one per movable joint of the model");
+  const DoubleArray q = vectorArg(q_obj, "q", m.model.nq(), configurationWhat(m.model));
+  const DoubleArray qd = vectorArg(qd_obj, "qd", n, velocityWhat(m.model));
+  const DoubleArray tau = vectorArg(tau_obj, "tau", n, velocityWhat(m.model));
   const Vector3<double> g = gravityArg(gravity);
   ResolvedInputs inputs;
   inputs.update(m, py::none(), wrenches);
@@ -271,7 +313,8 @@ ModelPtr setState(const py::tuple& t) {
     d.name = j[0].cast<std::string>();
     const std::string type = j[1].cast<std::string>();
     bool known = false;
-    for (JointType jt : {JointType::Revolute, JointType::Continuous, JointType::Prismatic, JointType::Fixed})
+    for (JointType jt : {JointType::Revolute, JointType::Continuous, JointType::Prismatic, JointType::Fixed,
+                         JointType::Floating, JointType::Planar, JointType::Spherical})
       if (type == jointTypeName(jt)) {
         d.type = jt;
         known = true;
@@ -312,10 +355,30 @@ void bindModel(py::module_& m) {
   py::class_<PyModel, ModelPtr>(m, "Model",
                                 "A validated robot model (links, joints, bodies). Make one with Model.from_urdf.")
       .def_static("from_urdf", &fromUrdf, py::arg("source"), py::kw_only(), py::arg("allow_nonphysical_inertia") = false,
-                  py::arg("rotor_inertia") = py::none(),
+                  py::arg("rotor_inertia") = py::none(), py::arg("root_joint") = "fixed",
                   "Loads a URDF file (a path) or document (a string starting with '<'), with the C++ loader's "
-                  "validation and messages. rotor_inertia: {joint name: armature inertia}.")
-      .def_property_readonly("dof", [](const PyModel& p) { return p.model.dof(); }, "number of movable joints (len(q))")
+                  "validation and messages. rotor_inertia: {joint name: armature inertia}. root_joint: 'fixed', "
+                  "'floating' (a free-flyer) or 'planar': how the URDF's root link is attached to the world.")
+      .def_property_readonly("dof", [](const PyModel& p) { return p.model.dof(); },
+                             "number of velocity coordinates (len(qd), len(tau)); len(q) is nq")
+      .def_property_readonly("nq", [](const PyModel& p) { return p.model.nq(); }, "len(q) (quaternions included)")
+      .def_property_readonly("nv", [](const PyModel& p) { return p.model.nv(); }, "len(qd), len(qdd), len(tau)")
+      .def_property_readonly("configuration_names", [](const PyModel& p) { return p.model.configurationNames(); },
+                             "the entries of q ('root_joint.qw', ...)")
+      .def_property_readonly("movable_joint_names", [](const PyModel& p) { return p.model.movableJointNames(); },
+                             "the movable joints, a multi-DoF joint once (the entries of rank_by_joint)")
+      .def("neutral_configuration", [](const PyModel& p) { return toArray(neutralConfiguration(p.model)); },
+           "q = 0 with every quaternion (1, 0, 0, 0)")
+      .def("random_configuration",
+           [](const PyModel& p, unsigned seed) {
+             std::mt19937 rng(seed);
+             return toArray(randomConfiguration(p.model, rng));
+           },
+           py::arg("seed") = 0u, "a random q (within limits; uniform quaternions), reproducible from the seed")
+      .def("integrate", &integrateOf, py::arg("q"), py::arg("v"), py::arg("dt") = 1.0,
+           "q moved along the constant velocity v for dt (exact on SE(3) and SO(3); quaternions stay unit)")
+      .def("difference", &differenceOf, py::arg("q0"), py::arg("q1"),
+           "the velocity that integrate carries from q0 to q1 in unit time")
       .def_property_readonly("link_count", [](const PyModel& p) { return p.model.linkCount(); })
       .def_property_readonly("joint_count", [](const PyModel& p) { return p.model.jointCount(); },
                              "every joint, movable and fixed")
@@ -360,6 +423,9 @@ void bindModel(py::module_& m) {
           py::arg("name"), "the entry of q that a movable joint moves")
       .def("chain", &chain, py::arg("root"), py::arg("tip"),
            "The chain root -> tip as a new model (the task file's root and tip).")
+      .def("on_base", &onBase, py::arg("base"),
+           "The model with its root link attached to the world by 'fixed', 'floating' or 'planar' (the task "
+           "file's base key): a new link 'world' and joint 'root_joint'.")
       .def("subtree", &subtree, py::arg("root"), "Everything below root as a new model (the task file's root alone).")
       .def("fk", &fk, py::arg("q"), py::arg("link") = py::none(),
            "Pose of a link in the root frame (4 x 4), or of every link ((link_count, 4, 4), model order).")

@@ -122,12 +122,12 @@ Result solve(PySolver& s, py::handle q_obj, py::handle qd_obj, py::handle tau_ob
   s.solved = false;
   const PyModel& pm = *s.model;
   const int n = pm.model.dof();
-  const DoubleArray q = vectorArg(q_obj, "q", n, "one per movable joint of the model");
+  const DoubleArray q = vectorArg(q_obj, "q", pm.model.nq(), configurationWhat(pm.model));
   // (A default DoubleArray is an empty array, not a null handle: None is remembered separately.)
   const bool has_qd = !qd_obj.is_none(), has_tau = !tau_obj.is_none();
   DoubleArray qd, tau;
-  if (has_qd) qd = vectorArg(qd_obj, "qd", n, "one per movable joint of the model");
-  if (has_tau) tau = vectorArg(tau_obj, "tau", n, "one per movable joint of the model");
+  if (has_qd) qd = vectorArg(qd_obj, "qd", n, velocityWhat(pm.model));
+  if (has_tau) tau = vectorArg(tau_obj, "tau", n, velocityWhat(pm.model));
   const Vector3<double> g = gravityArg(gravity);
   s.inputs.update(pm, constraints, wrenches);
   const Eigen::Map<const VectorX<double>> qd_map(has_qd ? qd.data() : s.zeros.data(), n);
@@ -259,14 +259,14 @@ struct BatchIo {
   double *qdd, *tau_constraint, *nu, *unmet;
   std::int32_t* rank;
   std::int8_t* status;
-  int n, m;
+  int nq, n, m;  ///< nq: the length of a row of Q; n (nv): of QD, TAU and the outputs
 };
 
 void runStates(SolverBase& solver, const ResolvedInputs& in, const Vector3<double>& g, const BatchIo& io,
                py::ssize_t begin, py::ssize_t end, Failure& failure) {
-  const int n = io.n, m = io.m;
+  const int nq = io.nq, n = io.n, m = io.m;
   for (py::ssize_t i = begin; i < end; ++i) {
-    const Eigen::Map<const VectorX<double>> q(io.q + i * n, n);
+    const Eigen::Map<const VectorX<double>> q(io.q + i * nq, nq);
     const Eigen::Map<const VectorX<double>> qd(io.qd != nullptr ? io.qd + i * n : io.zeros, n);
     const Eigen::Map<const VectorX<double>> tau(io.tau != nullptr ? io.tau + i * n : io.zeros, n);
     const Status s = countedCompute(solver, q, qd, tau, g, in.wrenches(), in.constraints());
@@ -295,9 +295,9 @@ int threadCount(int threads, py::ssize_t states) {
 BatchResult solveBatch(PySolver& s, py::handle q_obj, py::handle qd_obj, py::handle tau_obj, py::handle gravity,
                        py::handle constraints, py::handle wrenches, int threads) {
   const PyModel& pm = *s.model;
-  const int n = pm.model.dof();
+  const int n = pm.model.dof(), nq = pm.model.nq();
   const int m = s.solver->rows();
-  const DoubleArray q = statesArg(q_obj, "Q", -1, n);
+  const DoubleArray q = statesArg(q_obj, "Q", -1, nq);
   const py::ssize_t states = q.shape(0);
   const bool has_qd = !qd_obj.is_none(), has_tau = !tau_obj.is_none();
   DoubleArray qd, tau;
@@ -318,7 +318,7 @@ BatchResult solveBatch(PySolver& s, py::handle q_obj, py::handle qd_obj, py::han
   py::array_t<std::int8_t> codes(states);
   const BatchIo io{q.data(), has_qd ? qd.data() : nullptr, has_tau ? tau.data() : nullptr, s.zeros.data(),
                    qdd.mutable_data(), tau_c.mutable_data(), nu.mutable_data(), unmet.mutable_data(),
-                   rank.mutable_data(), codes.mutable_data(), n, m};
+                   rank.mutable_data(), codes.mutable_data(), nq, n, m};
   std::vector<Failure> failures(static_cast<std::size_t>(t));
   {
     py::gil_scoped_release release;  // nothing below touches a Python object
@@ -344,7 +344,7 @@ BatchResult solveBatch(PySolver& s, py::handle q_obj, py::handle qd_obj, py::han
     StatusContext c;
     c.model = &pm;
     c.names = ArgNames{"Q", "QD", "QDD", "TAU", static_cast<int>(first->state)};
-    c.q = q.data() + first->state * n;
+    c.q = q.data() + first->state * nq;
     c.qd = has_qd ? qd.data() + first->state * n : s.zeros.data();
     c.tau = has_tau ? tau.data() + first->state * n : s.zeros.data();
     c.gravity = g;
@@ -364,7 +364,7 @@ BatchResult solveBatch(PySolver& s, py::handle q_obj, py::handle qd_obj, py::han
 double cppSolveLoop(PySolver& s, py::handle q_obj, py::handle qd_obj, py::handle tau_obj, py::handle gravity,
                     py::handle constraints, int repeats) {
   const int n = s.model->model.dof();
-  const DoubleArray q = vectorArg(q_obj, "q", n, ""), qd = vectorArg(qd_obj, "qd", n, ""), tau = vectorArg(tau_obj, "tau", n, "");
+  const DoubleArray q = vectorArg(q_obj, "q", s.model->model.nq(), ""), qd = vectorArg(qd_obj, "qd", n, ""), tau = vectorArg(tau_obj, "tau", n, "");
   const Vector3<double> g = gravityArg(gravity);
   ResolvedInputs in;
   in.update(*s.model, constraints, py::none());
@@ -382,7 +382,7 @@ double cppSolveLoop(PySolver& s, py::handle q_obj, py::handle qd_obj, py::handle
 double cppBatchLoop(PySolver& s, py::handle q_obj, py::handle qd_obj, py::handle tau_obj, py::handle gravity,
                     py::handle constraints) {
   const int n = s.model->model.dof();
-  const DoubleArray q = statesArg(q_obj, "Q", -1, n);
+  const DoubleArray q = statesArg(q_obj, "Q", -1, s.model->model.nq());
   const DoubleArray qd = statesArg(qd_obj, "QD", q.shape(0), n), tau = statesArg(tau_obj, "TAU", q.shape(0), n);
   const Vector3<double> g = gravityArg(gravity);
   ResolvedInputs in;
@@ -393,7 +393,8 @@ double cppBatchLoop(PySolver& s, py::handle q_obj, py::handle qd_obj, py::handle
   const auto start = std::chrono::steady_clock::now();
   int failures = 0;
   for (py::ssize_t i = 0; i < q.shape(0); ++i) {
-    const Eigen::Map<const VectorX<double>> qi(q.data() + i * n, n), qdi(qd.data() + i * n, n), taui(tau.data() + i * n, n);
+    const int nq = s.model->model.nq();
+    const Eigen::Map<const VectorX<double>> qi(q.data() + i * nq, nq), qdi(qd.data() + i * n, n), taui(tau.data() + i * n, n);
     failures += solver->compute(qi, qdi, taui, g, in.wrenches(), in.constraints()).ok() ? 0 : 1;
     std::copy_n(solver->qdd().data(), n, out.data() + i * n);
   }

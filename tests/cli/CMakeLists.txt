@@ -57,7 +57,10 @@ cli_test(help ARGS --help EXIT 0 STDOUT_HAS "usage: vereshchagin solve ROBOT.urd
 # tree with a set on each gripper, where the folded left arm loses one direction of its own set only.
 cli_test(demo ARGS demo EXIT 0 STDOUT_HAS "rank 6 of 6, full_rank" "rank 3 of 6" "lost directions: linear y, linear z, angular x"
          "Two-armed torso" "[0] left_tool0   keep the gripper's orientation" "rank 5 of 6, singular"
-         "[0] left_tool0   lost: angular x" "[1] right_tool0  lost: none")
+         "[0] left_tool0   lost: angular x" "[1] right_tool0  lost: none"
+         # The third scenario: the stretched KUKA on a fixed, a planar and a floating base.
+         "fixed    base: 7 DoF (nq = 7), rank 3 of 6, singular" "planar   base: 10 DoF (nq = 10), rank 4 of 6, singular"
+         "lost directions: linear z, angular x" "floating base: 13 DoF (nq = 14), rank 6 of 6, full_rank")
 # From elsewhere the demo finds robots/ in the source tree.
 cli_test(demo.from_build_dir ARGS demo EXIT 0 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
          STDOUT_HAS "${PROJECT_SOURCE_DIR}/robots/kuka_lwr.urdf" "rank 3 of 6" "linear y, linear z, angular x"
@@ -65,6 +68,12 @@ cli_test(demo.from_build_dir ARGS demo EXIT 0 WORKING_DIRECTORY ${CMAKE_CURRENT_
 cli_test(info.kuka ARGS info ${kuka} EXIT 0
          STDOUT_HAS "root link    link_0" "tip links    tool0" "DoF          7" "total mass   16 kg"
                     "joint_tool0" "link_7 -> tool0" "6 link_7")
+cli_test(info.kuka_floating ARGS info ${kuka} --base floating EXIT 0
+         STDOUT_HAS "root link    world" "DoF          13" "nq, nv       14, 13" "root_joint" "floating" "world -> link_0"
+                    "7/6    joint_a1" "13/12  joint_a7")
+cli_test(info.base_unknown ARGS info ${kuka} --base flying EXIT 2 STDERR_HAS "--base: unknown base 'flying'")
+cli_test(info.biped ARGS info robots/biped_12dof.urdf --base floating EXIT 0
+         STDOUT_HAS "root link    world" "nq, nv       20, 19" "left_sole" "right_sole")
 cli_test(info.tree ARGS info robots/torso_two_arms.urdf EXIT 0
          STDOUT_HAS "root link    torso" "left_tool0, right_tool0" "DoF          9" "total mass   38.9 kg"
                     "prismatic" "[0 0.6 0.8]" "8   right_wrist_joint")
@@ -86,6 +95,20 @@ cli_test(solve.kuka_singular ARGS solve ${kuka} ${tasks}/kuka_singular.json EXIT
 cli_test(solve.kuka_singular_text ARGS solve ${kuka} ${tasks}/kuka_singular.json --format text EXIT 0
          STDOUT_HAS "rank 3 of 6: singular" "[0] link_7 (base_aligned): linear y, linear z, angular x" "condition number"
                     "rank by joint" "joint_a7")
+# Floating and planar bases (docs/task-format.md, "The base"): q, qd and tau lengths, the names of
+# every coordinate, rank_by_joint per movable joint (the base once), and what each base gives back.
+cli_test(solve.kuka_floating_base ARGS solve ${kuka} ${tasks}/kuka_floating_stretched.json EXIT 0
+         JSON "base = floating" "joints # 13" "joints.0 = root_joint.vx" "joints.5 = root_joint.wz" "joints.6 = joint_a1"
+              "configuration # 14" "configuration.3 = root_joint.qw" "configuration.7 = joint_a1" "movable_joints # 8"
+              "movable_joints.0 = root_joint" "qdd # 13" "tau_constraint.2 in 156.959,156.961" "singularity.rank = 6"
+              "singularity.status = full_rank" "singularity.rank_by_joint # 8" "singularity.rank_by_joint.0 = 6"
+              "singularity.rank_by_joint.1 = 3")
+cli_test(solve.kuka_planar_base ARGS solve ${kuka} ${tasks}/kuka_planar_stretched.json EXIT 0
+         JSON "base = planar" "joints # 10" "joints.2 = root_joint.theta" "configuration # 10" "singularity.rank = 4"
+              "singularity.rank_by_joint.0 = 4" "singularity.lost_in_words.0.lost = linear z, angular x")
+cli_test(solve.kuka_floating_base_text ARGS solve ${kuka} ${tasks}/kuka_floating_stretched.json --format text EXIT 0
+         STDOUT_HAS "on a floating base (8 movable joints, 9 links), nq = 14, nv = 13" "q (14 numbers, base floating):"
+                    "root_joint.qw" "rank 6 of 6")
 # The policy from the file, and the flag overriding it.
 cli_test(solve.policy_from_file ARGS solve ${kuka} ${tasks}/kuka_singular_rrqr.json EXIT 0
          JSON "policy = rrqr" "singularity.rank = 3" "singularity.status = singular" "singularity.singular_values_source = recomputed")
@@ -149,6 +172,10 @@ add_test(NAME cli.deep_chain_100000
 cli_bad_task(unknown_field "contraints: unknown field (did you mean 'constraints'?)")
 cli_bad_task(wrong_type "q: expected an array of numbers, got a string")
 cli_bad_task(q_length "q: expected 7 numbers, got 5")
+cli_bad_task(base_unknown "base: unknown base 'flying' (expected fixed, floating or planar)")
+cli_bad_task(q_length_floating "q: expected 14 numbers, got 7 (one per configuration coordinate of the chain 'link_0' -> 'link_7' on a floating base)")
+cli_bad_task(qd_length_floating "qd: expected 13 numbers, got 14 (one per velocity coordinate of the chain 'link_0' -> 'link_7' on a floating base)")
+cli_bad_task(non_unit_quaternion "q: entries 3 to 6 (the quaternion qw, qx, qy, qz of joint 'root_joint') have norm 1.1: a unit quaternion is needed")
 cli_bad_task(direction_length "constraints[0].directions[2]: expected 6 numbers, got 5")
 cli_bad_task(zero_direction "constraints[0].directions[1]: zero direction")
 cli_bad_task(empty_directions "constraints[0].directions: expected at least one direction")

@@ -429,8 +429,8 @@ struct MalformedCase {
 TEST(urdf_malformed, EveryFileProducesItsSpecificError) {
   const std::vector<MalformedCase> cases = {
       {"not_xml.urdf", {"XML parse error", "line "}},
-      {"planar_joint.urdf", {"unsupported joint type 'planar' on joint 'slider_plane'"}},
-      {"floating_joint.urdf", {"unsupported joint type 'floating' on joint 'free_joint'"}},
+      {"planar_joint.urdf", {"joint 'slider_plane': axis is zero"}},
+      {"floating_joint.urdf", {"joint 'free_joint': a floating joint must hang from the root link 'base_link', not from 'link_1'"}},
       {"negative_mass.urdf", {"link 'link_1'", "mass is not positive"}},
       {"bad_inertia.urdf", {"link 'link_1'", "triangle inequality"}},
       {"bad_inertia_rotated.urdf", {"link 'link_1'", "triangle inequality"}},
@@ -567,9 +567,8 @@ TEST(urdf_string, ErrorsNameTheStringSource) {
   EXPECT_EQ(errorOf([] { loadUrdfString(""); }).rfind("<string>: XML parse error", 0), 0u);
   EXPECT_EQ(errorOf([] { loadUrdfString("<robot name=\"x\"><link name=\"a\"/>"); }).rfind("<string>: XML parse error", 0), 0u);
   EXPECT_EQ(errorOf([] { loadUrdfString("<notarobot/>"); }).rfind("<string>: URDF parse error", 0), 0u);
-  const std::string msg = errorOf([] { loadUrdfString(readFile(robotPath("malformed/planar_joint.urdf"))); });
-  EXPECT_EQ(msg, "<string>: unsupported joint type 'planar' on joint 'slider_plane' "
-                 "(supported: revolute, continuous, prismatic, fixed)");
+  const std::string msg = errorOf([] { loadUrdfString(readFile(robotPath("malformed/floating_joint.urdf"))); });
+  EXPECT_EQ(msg, "<string>: joint 'free_joint': a floating joint must hang from the root link 'base_link', not from 'link_1'");
   const std::string mimic = errorOf([] { loadUrdfString(readFile(robotPath("malformed/mimic_joint.urdf"))); });
   EXPECT_EQ(mimic.rfind("<string>: mimic joints are not supported: joint 'joint_2' mimics 'joint_1'", 0), 0u) << mimic;
 }

@@ -15,21 +15,63 @@ namespace detail {
 // The sweeps without the argument checks (callers have checked).
 
 template <typename Scalar>
+Transform<Scalar> bodyInParent(const Model<Scalar>& model, BodyIndex i, const ConstVectorRef<Scalar>& q) {
+  const int k = model.configurationIndexOfBody(i);
+  switch (model.bodyPlacement(i)) {
+    case BodyPlacement::OneDof:
+      return displacedPlacement(model.treePlacement(i), model.bodyJointKind(i), model.bodyJointAxis(i), q[k]);
+    case BodyPlacement::FreeFlyer:
+      return model.treePlacement(i) *
+             Transform<Scalar>(rotationFromQuaternion(q[k + 3], q[k + 4], q[k + 5], q[k + 6]), q.template segment<3>(k));
+    case BodyPlacement::Spherical:
+      return model.treePlacement(i) *
+             Transform<Scalar>::fromRotation(rotationFromQuaternion(q[k], q[k + 1], q[k + 2], q[k + 3]));
+    case BodyPlacement::SameAsParent: break;
+  }
+  return Transform<Scalar>();
+}
+
+template <typename Scalar>
 void positionSweep(const Model<Scalar>& model, Workspace<Scalar>& ws, const ConstVectorRef<Scalar>& q) {
   for (BodyIndex i(0); i < model.dof(); ++i) {
-    ws.x_parent[i] = displacedPlacement(model.treePlacement(i), model.bodyJointKind(i), model.bodyJointAxis(i), q[i]);
+    ws.x_parent[i] = bodyInParent(model, i, q);
     const BodyIndex p = model.parent(i);
     ws.x_base[i] = p == kRootBody ? ws.x_parent[i] : ws.x_base[p] * ws.x_parent[i];
   }
 }
 
+/// The velocity of a whole free-flyer or spherical joint whose first body is i: S q̇ over its bodies.
+template <typename Scalar>
+Motion<Scalar> multiDofJointVelocity(const Model<Scalar>& model, BodyIndex i, const ConstVectorRef<Scalar>& qd) {
+  if (model.bodyPlacement(i) == BodyPlacement::FreeFlyer)
+    return Motion<Scalar>(qd.template segment<3>(i.value()), qd.template segment<3>(i.value() + 3));
+  return Motion<Scalar>(Vector3<Scalar>::Zero(), qd.template segment<3>(i.value()));
+}
+
+// c_i = v_i × v_J, the velocity-product acceleration of the joint. For a free-flyer or spherical joint
+// the whole joint's term sits on its first body: v_last × v_J = v_in × v_J (model/joint_kind.hpp).
 template <typename Scalar>
 void velocitySweep(const Model<Scalar>& model, Workspace<Scalar>& ws, const ConstVectorRef<Scalar>& qd) {
   for (BodyIndex i(0); i < model.dof(); ++i) {
     const BodyIndex p = model.parent(i);
     const Motion<Scalar> joint_velocity = model.motionSubspace(i) * qd[i];
-    ws.v[i] = p == kRootBody ? joint_velocity : ws.x_parent[i].applyInverse(ws.v[p]) + joint_velocity;
-    ws.c[i] = ws.v[i].cross(joint_velocity);
+    switch (model.bodyPlacement(i)) {
+      case BodyPlacement::OneDof:
+        ws.v[i] = p == kRootBody ? joint_velocity : ws.x_parent[i].applyInverse(ws.v[p]) + joint_velocity;
+        ws.c[i] = ws.v[i].cross(joint_velocity);
+        break;
+      case BodyPlacement::FreeFlyer:
+      case BodyPlacement::Spherical: {
+        const Motion<Scalar> v_in = p == kRootBody ? Motion<Scalar>() : ws.x_parent[i].applyInverse(ws.v[p]);
+        ws.v[i] = v_in + joint_velocity;
+        ws.c[i] = v_in.cross(multiDofJointVelocity(model, i, qd));
+        break;
+      }
+      case BodyPlacement::SameAsParent:
+        ws.v[i] = ws.v[p] + joint_velocity;
+        ws.c[i] = Motion<Scalar>();
+        break;
+    }
   }
 }
 
@@ -55,11 +97,23 @@ void requireLink(const Model<Scalar>& model, LinkIndex link, const char* functio
 
 namespace detail {
 
-/// The workspace and q (every algorithm's first checks).
+/// The workspace and q (every algorithm's first checks): nq finite entries, every quaternion (qw, qx, qy,
+/// qz) of unit norm within kQuaternionNormTolerance (row = the quaternion's first entry in q).
 template <typename Scalar>
 Status checkConfiguration(const Model<Scalar>& model, const Workspace<Scalar>& ws, const ConstVectorRef<Scalar>& q) {
+  using std::abs;
+  using std::sqrt;
   Status s = checkWorkspace(ws.fits(model));
-  if (s.ok()) s = checkJointVector(q, model.dof(), InputError::ConfigurationSize, InputError::NonFiniteConfiguration);
+  if (s.ok()) s = checkJointVector(q, model.nq(), InputError::ConfigurationSize, InputError::NonFiniteConfiguration);
+  if (!s.ok() || model.nq() == model.dof()) return s;
+  for (BodyIndex i(0); i < model.dof(); ++i) {
+    const BodyPlacement rule = model.bodyPlacement(i);
+    if (rule != BodyPlacement::FreeFlyer && rule != BodyPlacement::Spherical) continue;
+    const int k = model.configurationIndexOfBody(i) + (rule == BodyPlacement::FreeFlyer ? 3 : 0);
+    const Scalar norm = sqrt(q[k] * q[k] + q[k + 1] * q[k + 1] + q[k + 2] * q[k + 2] + q[k + 3] * q[k + 3]);
+    if (!(abs(norm - Scalar(1)) <= Scalar(kQuaternionNormTolerance)))
+      return Status::failure(InputError::NonUnitQuaternion, -1, k);
+  }
   return s;
 }
 

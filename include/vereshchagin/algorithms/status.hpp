@@ -9,6 +9,10 @@
 
 namespace vereshchagin {
 
+/// How far a quaternion in q may be from unit norm (|‖q‖ − 1|). Within it, the algorithms divide by
+/// the norm; beyond it, the call fails with InputError::NonUnitQuaternion. Nothing else is normalised.
+constexpr double kQuaternionNormTolerance = 1e-6;
+
 enum class InputError : std::uint8_t {
   None,
   WorkspaceMismatch,       ///< the Workspace was sized for a model of another topology
@@ -18,6 +22,9 @@ enum class InputError : std::uint8_t {
   TorqueSize,              ///< τ has the wrong length
   OutputSize,              ///< the output vector or matrix has the wrong size
   NonFiniteConfiguration,  ///< q has a NaN or infinite entry (row = which)
+  /// A quaternion in q (free-flyer or spherical joint) is not of unit norm within
+  /// kQuaternionNormTolerance; row = its first entry (qw) in q.
+  NonUnitQuaternion,
   NonFiniteVelocity,       ///< q̇ likewise
   NonFiniteAcceleration,   ///< q̈ likewise
   NonFiniteTorque,         ///< τ likewise
@@ -45,6 +52,7 @@ inline const char* inputErrorName(InputError e) {
     case InputError::TorqueSize: return "torque (tau) size";
     case InputError::OutputSize: return "output size";
     case InputError::NonFiniteConfiguration: return "non-finite configuration (q)";
+    case InputError::NonUnitQuaternion: return "quaternion in the configuration (q) is not of unit norm";
     case InputError::NonFiniteVelocity: return "non-finite velocity (qd)";
     case InputError::NonFiniteAcceleration: return "non-finite acceleration (qdd)";
     case InputError::NonFiniteTorque: return "non-finite torque (tau)";

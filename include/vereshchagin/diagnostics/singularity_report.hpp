@@ -196,10 +196,12 @@ std::vector<LostOnSet<Scalar>> lostBySet(const MatrixX<Scalar>& lost_combination
 /// rank_by_joint: the terms w_j w_jᵀ / D_j are accumulated into one matrix from the last body to the
 /// first. Terms of bodies outside body i's subtree never touch the subtree's column block (their
 /// columns belong to other subtrees), so when the sweep reaches i that block is exactly the subtree's
-/// coupling matrix: one pass, no sums per subtree.
+/// coupling matrix: one pass, no sums per subtree. A joint of k DoF (k bodies) is one step: its rank
+/// is read once the sweep has passed its first body. One entry per movable joint, in model order.
 template <typename Scalar, typename Policy>
 std::vector<int> rankByJoint(const HybridDynamics<Scalar, Policy>& solver) {
-  const int n = solver.model().dof();
+  const Model<Scalar>& model = solver.model();
+  const int n = model.dof();
   const int m = solver.constraintRows();
   std::vector<int> ranks(n, 0);
   const MatrixX<Scalar>& w = solver.couplingTerms();
@@ -209,9 +211,13 @@ std::vector<int> rankByJoint(const HybridDynamics<Scalar, Policy>& solver) {
     const int cb = solver.subtreeColumnBegin(i), cc = solver.subtreeColumnEnd(i) - cb;
     if (cc == 0) continue;
     sum.block(cb, cb, cc, cc).noalias() += w.col(i).segment(cb, cc) * (w.col(i).segment(cb, cc).transpose() / d[i]);
-    ranks[i] = scaledRank(MatrixX<Scalar>(sum.block(cb, cb, cc, cc)), solver.policy().thresholds());
+    if (model.bodyOfJoint(model.jointOfBody(i)) == i)
+      ranks[i] = scaledRank(MatrixX<Scalar>(sum.block(cb, cb, cc, cc)), solver.policy().thresholds());
   }
-  return ranks;
+  std::vector<int> by_joint;
+  for (BodyIndex i(0); i < n; ++i)
+    if (model.bodyOfJoint(model.jointOfBody(i)) == i) by_joint.push_back(ranks[i]);
+  return by_joint;
 }
 
 }  // namespace detail
@@ -225,7 +231,7 @@ SingularityReport<Scalar> singularityReport(const HybridDynamics<Scalar, Policy>
   SingularityReport<Scalar> r;
   r.constraints = m;
   r.unmet = solver.unmet();
-  r.rank_by_joint.assign(solver.model().dof(), 0);
+  r.rank_by_joint.assign(solver.model().movableJointCount(), 0);
   r.lost_combinations.setZero(m, 0);
   if (m == 0) return r;
   r.rank = policy.rank();

@@ -15,6 +15,7 @@
 #include "vereshchagin/model/model.hpp"
 #include "vereshchagin/model/model_builder.hpp"
 #include "vereshchagin/model/model_error.hpp"
+#include "vereshchagin/model/root_joint.hpp"
 
 namespace vereshchagin {
 
@@ -42,11 +43,20 @@ struct UrdfOptions {
   /// URDF has no field for it. A name that is not a joint of the file, or that names a fixed joint,
   /// is an error naming that joint.
   std::map<std::string, double> rotor_inertia;
+  /// The joint between the world and the URDF's root link (model/root_joint.hpp): fixed by default.
+  RootJoint root_joint = RootJoint::Fixed;
 };
 
 /// Loads a URDF file. Throws UrdfError ("<path>: ...") when the file cannot be read, is not valid
-/// URDF, uses an unsupported feature (planar/floating/mimic joints) or fails model validation.
+/// URDF, uses an unsupported feature (mimic joints, a floating joint below the root link) or fails
+/// model validation.
 Model<double> loadUrdfFile(const std::string& path, const UrdfOptions& options = UrdfOptions());
+
+/// loadUrdfFile with the root joint chosen: loadUrdfFile(path, RootJoint::FreeFlyer).
+inline Model<double> loadUrdfFile(const std::string& path, RootJoint root, UrdfOptions options = UrdfOptions()) {
+  options.root_joint = root;
+  return loadUrdfFile(path, options);
+}
 
 /// Loads a URDF document held in memory. Errors as loadUrdfFile, with the source "<string>".
 Model<double> loadUrdfString(const std::string& xml, const UrdfOptions& options = UrdfOptions());

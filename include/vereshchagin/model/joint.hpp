@@ -14,6 +14,16 @@ enum class JointType {
   Continuous,  ///< rotation about `axis`, unlimited
   Prismatic,   ///< translation along `axis`
   Fixed,       ///< no motion: the child is merged into the parent's body for the dynamics
+  /// Free-flyer (6 DoF, URDF `floating`): q = (x, y, z, qw, qx, qy, qz), the child frame's position in
+  /// the parent frame and its orientation as a unit quaternion; the velocity is the child's spatial
+  /// velocity in its own frame, [linear; angular]. Only between the root link and a child of it.
+  Floating,
+  /// Planar (3 DoF, URDF `planar`): q = (x, y, θ), a translation in the plane normal to `axis` (along
+  /// the joint frame's x and y when the axis is z) and a rotation θ about it; the velocity is (ẋ, ẏ, θ̇).
+  Planar,
+  /// Spherical (3 DoF, builder only: URDF has none): q = (qw, qx, qy, qz), a unit quaternion; the
+  /// velocity is the child's angular velocity in its own frame.
+  Spherical,
 };
 
 inline const char* jointTypeName(JointType t) {
@@ -22,12 +32,36 @@ inline const char* jointTypeName(JointType t) {
     case JointType::Continuous: return "continuous";
     case JointType::Prismatic: return "prismatic";
     case JointType::Fixed: return "fixed";
+    case JointType::Floating: return "floating";
+    case JointType::Planar: return "planar";
+    case JointType::Spherical: return "spherical";
   }
   return "?";
 }
 
 inline bool isMovable(JointType t) { return t != JointType::Fixed; }
 inline bool isRotational(JointType t) { return t == JointType::Revolute || t == JointType::Continuous; }
+/// Length of the joint's velocity (q̇, q̈, τ): 6, 3, 3, 1 or 0.
+inline int jointVelocitySize(JointType t) {
+  switch (t) {
+    case JointType::Floating: return 6;
+    case JointType::Planar: case JointType::Spherical: return 3;
+    case JointType::Fixed: return 0;
+    default: return 1;
+  }
+}
+/// Length of the joint's configuration (q): 7 for a free-flyer, 4 for a spherical joint, else as the velocity.
+inline int jointConfigurationSize(JointType t) {
+  switch (t) {
+    case JointType::Floating: return 7;
+    case JointType::Spherical: return 4;
+    default: return jointVelocitySize(t);
+  }
+}
+/// True for the joints whose configuration holds a unit quaternion (qw, qx, qy, qz), at entry
+/// quaternionOffset of the joint's q.
+inline bool hasQuaternion(JointType t) { return t == JointType::Floating || t == JointType::Spherical; }
+inline int quaternionOffset(JointType t) { return t == JointType::Floating ? 3 : 0; }
 
 /// Limits are kept for users (controllers, planners); the dynamics ignore them.
 template <typename Scalar>
@@ -47,7 +81,8 @@ struct JointDescription {
   std::string child;   ///< child link name
   /// Pose of the child link frame in the parent link frame at q = 0 (URDF <origin>).
   Transform<Scalar> origin;
-  /// Axis in the child (= joint) frame; normalised when the model is built. Ignored when fixed.
+  /// Axis in the child (= joint) frame; normalised when the model is built. The plane's normal for a
+  /// planar joint; ignored when fixed, floating or spherical.
   Vector3<Scalar> axis = Vector3<Scalar>::UnitZ();
   JointLimits<Scalar> limits;
   /// Rotor (armature) inertia d [kg m² or kg] added to the joint's diagonal of the mass matrix.

@@ -5,7 +5,17 @@
 // multiplying by S, and X_J(q) is a plane rotation or a shift along one column (displacedPlacement below).
 // Any other axis keeps the general formulas. The kinds change no result beyond rounding: frames, q,
 // Jacobians and every output are those of the joint as described.
-// Multi-DoF kinds (free-flyer, planar, spherical) extend this enum.
+//
+// A joint of k > 1 degrees of freedom becomes k consecutive bodies, one per velocity coordinate, each
+// with a coordinate-axis kind (BodyPlacement below says how each one's pose follows from q):
+//   free-flyer  PrismaticX, PrismaticY, PrismaticZ, RevoluteX, RevoluteY, RevoluteZ: S = 1 (6×6);
+//   spherical   RevoluteX, RevoluteY, RevoluteZ: S = [0; 1];
+//   planar      two prismatic bodies in the plane, then a revolute one about its normal.
+// For free-flyers and spherical joints the k frames coincide at every q (the pose comes from the
+// quaternion in one step), so the sweeps see k one-DoF joints with identity transforms between them:
+// the k×k block D of a multi-DoF joint is eliminated as k rank-one steps, the same terms that the
+// joint's own k×k formulas would give. The velocity-product term v × S q̇ of the whole joint is put on
+// its first body (the bodies in between are massless, so only the sum along the joint matters).
 
 #include <cmath>
 #include <cstdint>
@@ -19,6 +29,14 @@ enum class JointKind : std::uint8_t {
   PrismaticX, PrismaticY, PrismaticZ,  ///< translation along ±x, ±y, ±z
   RevoluteAxis,                        ///< rotation about any other unit axis
   PrismaticAxis,                       ///< translation along any other unit axis
+};
+
+/// How a body's pose in its parent body follows from q.
+enum class BodyPlacement : std::uint8_t {
+  OneDof,        ///< treePlacement · X_J(q_i) of the body's one coordinate (displacedPlacement)
+  FreeFlyer,     ///< treePlacement · (R(quaternion), position): the first body of a free-flyer
+  Spherical,     ///< treePlacement · R(quaternion): the first body of a spherical joint
+  SameAsParent,  ///< the identity: a later body of a free-flyer or spherical joint
 };
 
 /// The coordinate axis (0, 1, 2) of a coordinate-axis kind, −1 for a general axis.

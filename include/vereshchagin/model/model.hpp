@@ -6,9 +6,14 @@
 // Three index spaces (model/index.hpp), each with its own type:
 //   links   (LinkIndex)   every link of the description, root first, in model order;
 //   joints  (JointIndex)  every joint of the description, movable and fixed, in model order;
-//   bodies  (BodyIndex)   one per movable joint, in model order, which is also the order of q, q̇, q̈
-//                         and τ. A link attached by fixed joints belongs to the body of its nearest
-//                         moving ancestor (or to the root, kRootBody); its inertia is merged into it.
+//   bodies  (BodyIndex)   one per velocity coordinate, in model order, which is also the order of q̇,
+//                         q̈ and τ: a one-DoF joint has one body, a free-flyer six, a planar or
+//                         spherical joint three (model/joint_kind.hpp). A link belongs to the last
+//                         body of its joint; a link attached by fixed joints belongs to the body of
+//                         its nearest moving ancestor (or to the root, kRootBody); its inertia is
+//                         merged into it.
+// q has nq() entries, joint by joint (a free-flyer 7, a spherical joint 4: quaternions); q̇, q̈ and τ
+// have nv() = dof() entries. Without multi-DoF joints nq = nv and q's entry i is body i's.
 // Mappings between them are named xOfY: bodyOfLink, linkOfBody, jointOfBody, bodyOfJoint, jointOfLink.
 // Model order is depth-first pre-order from the root, children in the order their joints were added.
 
@@ -31,8 +36,12 @@ template <typename Scalar>
 class Model {
  public:
   // --- bodies ----------------------------------------------------------------------------------
-  /// Number of bodies, which is the number of joint coordinates (every movable joint has one).
+  /// Number of bodies, which is the number of velocity coordinates (the length of q̇, q̈ and τ).
   int dof() const { return static_cast<int>(parent_.size()); }
+  /// The same: the length of q̇, q̈ and τ.
+  int nv() const { return dof(); }
+  /// The length of q (nv plus one per quaternion).
+  int nq() const { return nq_; }
   /// Parent body, or kRootBody; parent(b) < b.
   BodyIndex parent(BodyIndex body) const { return parent_[body]; }
   /// The movable joint that moves the body.
@@ -43,6 +52,11 @@ class Model {
   JointType bodyJointType(BodyIndex body) const { return joint_type_[body]; }
   /// How the engine moves that joint (a coordinate axis or a general one; model/joint_kind.hpp).
   JointKind bodyJointKind(BodyIndex body) const { return joint_kind_[body]; }
+  /// How the body's pose follows from q (one coordinate, a quaternion, or the same frame as its parent).
+  BodyPlacement bodyPlacement(BodyIndex body) const { return body_placement_[body]; }
+  /// Where the body's coordinates start in q (for a one-DoF body its q entry; for the first body of a
+  /// free-flyer or spherical joint the joint's whole q; −1 for the later bodies of such a joint).
+  int configurationIndexOfBody(BodyIndex body) const { return body_q_index_[body]; }
   /// The one non-zero entry of S (jointKindSubspaceIndex of the kind), −1 for a general axis.
   int motionSubspaceEntry(BodyIndex body) const { return subspace_entry_[body]; }
   /// The unit axis of that joint, in the body frame.
@@ -58,10 +72,36 @@ class Model {
   const Matrix6<Scalar>& bodyInertiaMatrix(BodyIndex body) const { return body_inertia_matrix_[body]; }
   /// Rotor (armature) inertia of the body's joint.
   Scalar rotorInertia(BodyIndex body) const { return rotor_inertia_[body]; }
-  /// Names of the movable joints in body order (the order of q).
+  /// Names of the velocity coordinates in body order (the order of q̇, q̈ and τ): a one-DoF joint's
+  /// name, or "<joint>.<coordinate>" for a multi-DoF joint (vx vy vz wx wy wz for a free-flyer,
+  /// x y theta for a planar joint, wx wy wz for a spherical one).
   std::vector<std::string> jointNames() const {
     std::vector<std::string> names;
-    for (BodyIndex b(0); b < dof(); ++b) names.push_back(joint(jointOfBody(b)).name);
+    for (BodyIndex b(0); b < dof(); ++b) {
+      const JointDescription<Scalar>& j = joint(jointOfBody(b));
+      const int k = b.value() - bodyOfJoint(jointOfBody(b)).value();
+      names.push_back(jointVelocitySize(j.type) == 1 ? j.name : j.name + "." + coordinateName(j.type, k, false));
+    }
+    return names;
+  }
+  /// Number of movable joints (a multi-DoF joint counts once): the length of rank_by_joint.
+  int movableJointCount() const { return movable_joint_count_; }
+  /// Names of the movable joints in model order (a multi-DoF joint once).
+  std::vector<std::string> movableJointNames() const {
+    std::vector<std::string> names;
+    for (BodyIndex b(0); b < dof(); ++b)
+      if (bodyOfJoint(jointOfBody(b)) == b) names.push_back(joint(jointOfBody(b)).name);
+    return names;
+  }
+  /// Names of the entries of q: as jointNames, with x y z qw qx qy qz for a free-flyer and qw qx qy qz
+  /// for a spherical joint.
+  std::vector<std::string> configurationNames() const {
+    std::vector<std::string> names;
+    for (JointIndex j(0); j < jointCount(); ++j) {
+      const JointType t = joint(j).type;
+      const int n = jointConfigurationSize(t);
+      for (int k = 0; k < n; ++k) names.push_back(n == 1 ? joint(j).name : joint(j).name + "." + coordinateName(t, k, true));
+    }
     return names;
   }
   /// True if body `ancestor` is `body` or one of its ancestors (kRootBody is everyone's ancestor).
@@ -125,8 +165,11 @@ class Model {
     if (it == joint_index_.end()) throw ModelError("unknown joint '" + name + "'");
     return it->second;
   }
-  /// The body a movable joint moves (its coordinate's position in q); invalid for a fixed joint.
+  /// The (first) body a movable joint moves, which is where its coordinates start in q̇; invalid for a
+  /// fixed joint. Its bodies are bodyOfJoint(j) … bodyOfJoint(j) + jointVelocitySize(type) − 1.
   BodyIndex bodyOfJoint(JointIndex j) const { return joint_body_[j]; }
+  /// Where a movable joint's coordinates start in q (−1 for a fixed joint); jointConfigurationSize(type) of them.
+  int configurationIndexOfJoint(JointIndex j) const { return joint_q_index_[j]; }
   /// The description the model was built from (links and joints in model order), for extracting
   /// chains and subtrees.
   const std::vector<LinkDescription<Scalar>>& linkDescriptions() const { return links_; }
@@ -138,6 +181,16 @@ class Model {
 
  private:
   friend class ModelBuilder<Scalar>;
+  static const char* coordinateName(JointType t, int k, bool configuration) {
+    static const char* const free_q[] = {"x", "y", "z", "qw", "qx", "qy", "qz"};
+    static const char* const free_v[] = {"vx", "vy", "vz", "wx", "wy", "wz"};
+    static const char* const planar[] = {"x", "y", "theta"};
+    static const char* const sphere_q[] = {"qw", "qx", "qy", "qz"};
+    static const char* const sphere_v[] = {"wx", "wy", "wz"};
+    if (t == JointType::Floating) return configuration ? free_q[k] : free_v[k];
+    if (t == JointType::Planar) return planar[k];
+    return configuration ? sphere_q[k] : sphere_v[k];
+  }
   Model() = default;
 
   std::vector<LinkDescription<Scalar>> links_;
@@ -150,12 +203,17 @@ class Model {
   std::vector<int> child_count_;
   std::vector<Transform<Scalar>> link_placement_;
   std::vector<BodyIndex> joint_body_;
+  std::vector<int> joint_q_index_;
+  int nq_ = 0;
+  int movable_joint_count_ = 0;
 
   std::vector<BodyIndex> parent_;
   std::vector<JointIndex> body_joint_;
   std::vector<LinkIndex> body_link_;
   std::vector<JointType> joint_type_;
   std::vector<JointKind> joint_kind_;
+  std::vector<BodyPlacement> body_placement_;
+  std::vector<int> body_q_index_;
   std::vector<int> subspace_entry_;
   std::vector<Vector3<Scalar>> joint_axis_;
   std::vector<Motion<Scalar>> motion_subspace_;

@@ -80,6 +80,8 @@ class ModelBuilder {
   std::vector<int> modelOrder(const Topology& topology) const;
   Model<Scalar> fill(const Topology& topology, const std::vector<int>& order) const;
   static void checkEveryJointMovesMass(const Model<Scalar>& m);
+  static void addBodiesOfJoint(Model<Scalar>& m, const JointDescription<Scalar>& jd, JointIndex joint, LinkIndex link,
+                               BodyIndex parent_body, const Transform<Scalar>& placement);
 
   std::vector<LinkDescription<Scalar>> links_;
   std::vector<JointDescription<Scalar>> joints_;
@@ -195,7 +197,7 @@ void ModelBuilder<Scalar>::checkValues(const BuildOptions& options) const {
       throw ModelError("joint '" + jd.name + "': origin rotation is not a proper rotation matrix");
     if (!isfinite(jd.rotor_inertia) || jd.rotor_inertia < Scalar(0))
       throw ModelError("joint '" + jd.name + "': rotor inertia must be finite and non-negative");
-    if (isMovable(jd.type)) {
+    if (jointVelocitySize(jd.type) == 1 || jd.type == JointType::Planar) {
       if (!jd.axis.allFinite()) throw ModelError("joint '" + jd.name + "': axis is not finite");
       if (!(jd.axis.norm() > Scalar(1e-12))) throw ModelError("joint '" + jd.name + "': axis is zero");
     }
@@ -256,7 +258,7 @@ Model<Scalar> ModelBuilder<Scalar>::fill(const Topology& t, const std::vector<in
     m.link_index_[links_[l].name] = LinkIndex(nl);
     if (t.parent_joint[l] < 0) continue;  // the root
     JointDescription<Scalar> jd = joints_[t.parent_joint[l]];
-    if (isMovable(jd.type)) jd.axis.normalize();
+    if (jointVelocitySize(jd.type) == 1 || jd.type == JointType::Planar) jd.axis.normalize();
     const JointIndex nj(static_cast<int>(m.joints_.size()));
     m.joint_index_[jd.name] = nj;
     m.link_parent_joint_[nl] = nj;
@@ -266,24 +268,22 @@ Model<Scalar> ModelBuilder<Scalar>::fill(const Topology& t, const std::vector<in
     const BodyIndex parent_body = m.link_body_[parent_link];
     const Transform<Scalar> placement_in_parent_body = m.link_placement_[parent_link] * jd.origin;
     if (isMovable(jd.type)) {
-      const BodyIndex body(m.dof());
-      m.parent_.push_back(parent_body);
-      m.body_joint_.push_back(nj);
-      m.body_link_.push_back(LinkIndex(nl));
-      m.joint_type_.push_back(jd.type);
-      m.joint_kind_.push_back(jointKindOf(jd.type, jd.axis));
-      m.subspace_entry_.push_back(jointKindSubspaceIndex(m.joint_kind_.back()));
-      m.joint_axis_.push_back(jd.axis);
-      m.motion_subspace_.push_back(jointMotionSubspace(jd.type, jd.axis));
-      m.tree_placement_.push_back(placement_in_parent_body);
-      m.body_inertia_.push_back(RigidBodyInertia<Scalar>());
-      m.rotor_inertia_.push_back(jd.rotor_inertia);
-      m.link_body_[nl] = body;
-      m.joint_body_.push_back(body);
+      if (jd.type == JointType::Floating && parent_link != m.rootLink())
+        throw ModelError("joint '" + jd.name + "': a floating joint must hang from the root link '" +
+                         m.links_[0].name + "', not from '" + jd.parent + "'");
+      if (jointVelocitySize(jd.type) > 1 && jd.rotor_inertia != Scalar(0))
+        throw ModelError("joint '" + jd.name + "': a rotor inertia applies to one-DoF joints only, not to a " +
+                         jointTypeName(jd.type) + " joint");
+      m.joint_body_.push_back(BodyIndex(m.dof()));
+      m.joint_q_index_.push_back(m.nq_);
+      ++m.movable_joint_count_;
+      addBodiesOfJoint(m, jd, nj, LinkIndex(nl), parent_body, placement_in_parent_body);
+      m.link_body_[nl] = BodyIndex(m.dof() - 1);
     } else {
       m.link_body_[nl] = parent_body;
       m.link_placement_[nl] = placement_in_parent_body;
       m.joint_body_.push_back(BodyIndex());
+      m.joint_q_index_.push_back(-1);
     }
     m.joints_.push_back(jd);
   }
@@ -308,6 +308,63 @@ Model<Scalar> ModelBuilder<Scalar>::fill(const Topology& t, const std::vector<in
   }
   m.fingerprint_ = hash;
   return m;
+}
+
+// The bodies of one movable joint (model/joint_kind.hpp): one for a one-DoF joint, then one per further
+// velocity coordinate, each the child of the one before. Only the first has the joint's placement.
+template <typename Scalar>
+void ModelBuilder<Scalar>::addBodiesOfJoint(Model<Scalar>& m, const JointDescription<Scalar>& jd, JointIndex joint,
+                                            LinkIndex link, BodyIndex parent_body, const Transform<Scalar>& placement) {
+  auto add = [&](JointType one_dof_type, const Vector3<Scalar>& axis, BodyPlacement rule, int q_index) {
+    const BodyIndex body(m.dof());
+    m.parent_.push_back(body == m.joint_body_.back() ? parent_body : BodyIndex(body.value() - 1));
+    m.body_joint_.push_back(joint);
+    m.body_link_.push_back(link);
+    m.joint_type_.push_back(jd.type);
+    m.joint_kind_.push_back(jointKindOf(one_dof_type, axis));
+    m.body_placement_.push_back(rule);
+    m.body_q_index_.push_back(q_index);
+    m.subspace_entry_.push_back(jointKindSubspaceIndex(m.joint_kind_.back()));
+    m.joint_axis_.push_back(axis);
+    m.motion_subspace_.push_back(jointMotionSubspace(one_dof_type, axis));
+    m.tree_placement_.push_back(body == m.joint_body_.back() ? placement : Transform<Scalar>());
+    m.body_inertia_.push_back(RigidBodyInertia<Scalar>());
+    m.rotor_inertia_.push_back(jd.rotor_inertia);
+  };
+  const Vector3<Scalar> e[3] = {Vector3<Scalar>::UnitX(), Vector3<Scalar>::UnitY(), Vector3<Scalar>::UnitZ()};
+  switch (jd.type) {
+    case JointType::Floating:
+      for (int k = 0; k < 6; ++k)
+        add(k < 3 ? JointType::Prismatic : JointType::Revolute, e[k % 3],
+            k == 0 ? BodyPlacement::FreeFlyer : BodyPlacement::SameAsParent, k == 0 ? m.nq_ : -1);
+      m.nq_ += 7;
+      break;
+    case JointType::Spherical:
+      for (int k = 0; k < 3; ++k)
+        add(JointType::Revolute, e[k], k == 0 ? BodyPlacement::Spherical : BodyPlacement::SameAsParent,
+            k == 0 ? m.nq_ : -1);
+      m.nq_ += 4;
+      break;
+    case JointType::Planar: {
+      // Two directions spanning the plane: x and y for a normal ±z, else a right-handed pair (u, n × u).
+      const Vector3<Scalar>& n = jd.axis;
+      Vector3<Scalar> u = e[0], w = e[1];
+      if (!(n[0] == Scalar(0) && n[1] == Scalar(0))) {
+        using std::abs;
+        const int least = abs(n[0]) <= abs(n[1]) ? (abs(n[0]) <= abs(n[2]) ? 0 : 2) : (abs(n[1]) <= abs(n[2]) ? 1 : 2);
+        u = n.cross(e[least]).normalized();
+        w = n.cross(u);
+      }
+      add(JointType::Prismatic, u, BodyPlacement::OneDof, m.nq_);
+      add(JointType::Prismatic, w, BodyPlacement::OneDof, m.nq_ + 1);
+      add(JointType::Revolute, n, BodyPlacement::OneDof, m.nq_ + 2);
+      m.nq_ += 3;
+      break;
+    }
+    default:
+      add(jd.type, jd.axis, BodyPlacement::OneDof, m.nq_);
+      m.nq_ += 1;
+  }
 }
 
 // A joint that moves only massless links (zero inertia) makes the mass matrix singular at every

@@ -1,0 +1,235 @@
+#pragma once
+// The configuration manifold: q has nq entries (quaternions for free-flyers and spherical joints), a
+// velocity nv (model/model.hpp). integrate moves q along a constant velocity for a time dt, exactly:
+// a free-flyer along the screw of its body twist (the exponential of SE(3)), a spherical joint about
+// its body angular velocity (SO(3)); every other coordinate adds v dt. difference is its inverse:
+// integrate(q0, difference(q0, q1), 1) = q1. Quaternions come out of unit norm.
+//
+// The Status overloads write into a caller's vector and allocate nothing; the value overloads
+// allocate and throw std::invalid_argument with describe(status).
+
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+#include "vereshchagin/algorithms/kinematics.hpp"
+
+namespace vereshchagin {
+
+namespace detail {
+
+/// The quaternion (w, x, y, z) of a rotation by the vector φ (angle |φ| about φ / |φ|).
+template <typename Scalar>
+Eigen::Matrix<Scalar, 4, 1> quaternionExp(const Vector3<Scalar>& phi) {
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const Scalar theta = sqrt(phi.squaredNorm());
+  // sin(θ/2)/θ, with its Taylor series near 0 (relative error below 1e-16 for θ < 1e-4).
+  const Scalar half_sinc = theta < Scalar(1e-4) ? Scalar(0.5) - theta * theta / Scalar(48) : sin(theta / 2) / theta;
+  Eigen::Matrix<Scalar, 4, 1> q;
+  q << cos(theta / 2), half_sinc * phi;
+  return q;
+}
+
+/// The rotation vector φ of the unit quaternion (w, x, y, z), |φ| ≤ π (the shorter way round).
+template <typename Scalar>
+Vector3<Scalar> quaternionLog(Eigen::Matrix<Scalar, 4, 1> q) {
+  using std::atan2;
+  using std::sqrt;
+  if (q[0] < Scalar(0)) q = -q;
+  const Vector3<Scalar> xyz = q.template tail<3>();
+  const Scalar s = sqrt(xyz.squaredNorm());
+  const Scalar theta = 2 * atan2(s, q[0]);
+  // θ / sin(θ/2) → 2 (1 + θ²/24) near 0.
+  const Scalar scale = s < Scalar(1e-8) ? Scalar(2) / q[0] : theta / s;
+  return scale * xyz;
+}
+
+/// Hamilton product of quaternions (w, x, y, z).
+template <typename Scalar>
+Eigen::Matrix<Scalar, 4, 1> quaternionProduct(const Eigen::Matrix<Scalar, 4, 1>& a, const Eigen::Matrix<Scalar, 4, 1>& b) {
+  Eigen::Matrix<Scalar, 4, 1> r;
+  r << a[0] * b[0] - a.template tail<3>().dot(b.template tail<3>()),
+      a[0] * b.template tail<3>() + b[0] * a.template tail<3>() + a.template tail<3>().cross(b.template tail<3>());
+  return r;
+}
+
+/// V(φ) = 1 + (1 − cos θ)/θ² [φ]× + (θ − sin θ)/θ³ [φ]×²: the exponential of the twist (ρ, φ) is
+/// (exp[φ]×, V(φ) ρ).
+template <typename Scalar>
+Matrix3<Scalar> se3LeftJacobian(const Vector3<Scalar>& phi) {
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const Scalar t2 = phi.squaredNorm(), t = sqrt(t2);
+  const bool small = t < Scalar(1e-4);
+  const Scalar a = small ? Scalar(0.5) - t2 / Scalar(24) : (Scalar(1) - cos(t)) / t2;
+  const Scalar b = small ? Scalar(1) / Scalar(6) - t2 / Scalar(120) : (t - sin(t)) / (t2 * t);
+  const Matrix3<Scalar> k = skew(phi);
+  return Matrix3<Scalar>::Identity() + a * k + b * k * k;
+}
+
+/// V(φ)⁻¹ = 1 − ½[φ]× + (1 − (θ/2) cot(θ/2))/θ² [φ]×².
+template <typename Scalar>
+Matrix3<Scalar> se3LeftJacobianInverse(const Vector3<Scalar>& phi) {
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const Scalar t2 = phi.squaredNorm(), t = sqrt(t2);
+  const Scalar c = t < Scalar(1e-4) ? Scalar(1) / Scalar(12) + t2 / Scalar(720)
+                                    : (Scalar(1) - (t / 2) * cos(t / 2) / sin(t / 2)) / t2;
+  const Matrix3<Scalar> k = skew(phi);
+  return Matrix3<Scalar>::Identity() - Scalar(0.5) * k + c * k * k;
+}
+
+template <typename Scalar>
+void throwIfFailed(const Status& s, const char* function) {
+  if (!s.ok()) throw std::invalid_argument(std::string(function) + ": " + describe(s));
+}
+
+}  // namespace detail
+
+/// q_out = q ⊕ v dt (q and q_out nq, v nv); q_out may not alias q. Allocates nothing.
+template <typename Scalar>
+Status integrate(const Model<Scalar>& model, const ConstVectorRef<Scalar>& q, const ConstVectorRef<Scalar>& v,
+                 const Scalar& dt, VectorRef<Scalar> q_out) {
+  Status s = detail::checkJointVector(q, model.nq(), InputError::ConfigurationSize, InputError::NonFiniteConfiguration);
+  if (s.ok()) s = detail::checkJointVector(v, model.nv(), InputError::VelocitySize, InputError::NonFiniteVelocity);
+  if (s.ok() && !detail::isFiniteScalar(dt)) s = Status::failure(InputError::NonFiniteVelocity);
+  if (s.ok()) s = detail::checkOutputSize(q_out.size(), 1, model.nq(), 1);
+  if (!s.ok()) return s;
+  for (BodyIndex i(0); i < model.dof(); ++i) {
+    const int k = model.configurationIndexOfBody(i);
+    switch (model.bodyPlacement(i)) {
+      case BodyPlacement::OneDof: q_out[k] = q[k] + v[i] * dt; break;
+      case BodyPlacement::FreeFlyer: {
+        const Eigen::Matrix<Scalar, 4, 1> quat = q.template segment<4>(k + 3);
+        const Vector3<Scalar> rho = v.template segment<3>(i.value()) * dt;
+        const Vector3<Scalar> phi = v.template segment<3>(i.value() + 3) * dt;
+        const Matrix3<Scalar> r = rotationFromQuaternion(quat[0], quat[1], quat[2], quat[3]);
+        q_out.template segment<3>(k) = q.template segment<3>(k) + r * (detail::se3LeftJacobian(phi) * rho);
+        q_out.template segment<4>(k + 3) = detail::quaternionProduct(quat, detail::quaternionExp(phi)).normalized();
+        break;
+      }
+      case BodyPlacement::Spherical: {
+        const Eigen::Matrix<Scalar, 4, 1> quat = q.template segment<4>(k);
+        const Vector3<Scalar> phi = v.template segment<3>(i.value()) * dt;
+        q_out.template segment<4>(k) = detail::quaternionProduct(quat, detail::quaternionExp(phi)).normalized();
+        break;
+      }
+      case BodyPlacement::SameAsParent: break;
+    }
+  }
+  return s;
+}
+
+/// v = q1 ⊖ q0 (nv): the constant velocity that integrate carries from q0 to q1 in unit time (the
+/// shorter rotation for quaternions). Allocates nothing.
+template <typename Scalar>
+Status difference(const Model<Scalar>& model, const ConstVectorRef<Scalar>& q0, const ConstVectorRef<Scalar>& q1,
+                  VectorRef<Scalar> v) {
+  Status s = detail::checkJointVector(q0, model.nq(), InputError::ConfigurationSize, InputError::NonFiniteConfiguration);
+  if (s.ok()) s = detail::checkJointVector(q1, model.nq(), InputError::ConfigurationSize, InputError::NonFiniteConfiguration);
+  if (s.ok()) s = detail::checkOutputSize(v.size(), 1, model.nv(), 1);
+  if (!s.ok()) return s;
+  auto unit = [](const Eigen::Matrix<Scalar, 4, 1>& quat) { return Eigen::Matrix<Scalar, 4, 1>(quat.normalized()); };
+  auto conjugate = [](Eigen::Matrix<Scalar, 4, 1> quat) {
+    quat.template tail<3>() = -quat.template tail<3>();
+    return quat;
+  };
+  for (BodyIndex i(0); i < model.dof(); ++i) {
+    const int k = model.configurationIndexOfBody(i);
+    switch (model.bodyPlacement(i)) {
+      case BodyPlacement::OneDof: v[i] = q1[k] - q0[k]; break;
+      case BodyPlacement::FreeFlyer: {
+        const Eigen::Matrix<Scalar, 4, 1> a = unit(q0.template segment<4>(k + 3)), b = unit(q1.template segment<4>(k + 3));
+        const Vector3<Scalar> phi = detail::quaternionLog(detail::quaternionProduct(conjugate(a), b));
+        const Matrix3<Scalar> r0 = rotationFromQuaternion(a[0], a[1], a[2], a[3]);
+        const Vector3<Scalar> p = r0.transpose() * (q1.template segment<3>(k) - q0.template segment<3>(k));
+        v.template segment<3>(i.value()) = detail::se3LeftJacobianInverse(phi) * p;
+        v.template segment<3>(i.value() + 3) = phi;
+        break;
+      }
+      case BodyPlacement::Spherical: {
+        const Eigen::Matrix<Scalar, 4, 1> a = unit(q0.template segment<4>(k)), b = unit(q1.template segment<4>(k));
+        v.template segment<3>(i.value()) = detail::quaternionLog(detail::quaternionProduct(conjugate(a), b));
+        break;
+      }
+      case BodyPlacement::SameAsParent: break;
+    }
+  }
+  return s;
+}
+
+/// integrate, returning q ⊕ v dt; throws std::invalid_argument naming the wrong argument.
+template <typename Scalar>
+VectorX<Scalar> integrate(const Model<Scalar>& model, const ConstVectorRef<Scalar>& q, const ConstVectorRef<Scalar>& v,
+                          const Scalar& dt) {
+  VectorX<Scalar> out(model.nq());
+  detail::throwIfFailed<Scalar>(integrate(model, q, v, dt, out), "integrate");
+  return out;
+}
+
+/// difference, returning q1 ⊖ q0; throws std::invalid_argument naming the wrong argument.
+template <typename Scalar>
+VectorX<Scalar> difference(const Model<Scalar>& model, const ConstVectorRef<Scalar>& q0, const ConstVectorRef<Scalar>& q1) {
+  VectorX<Scalar> v(model.nv());
+  detail::throwIfFailed<Scalar>(difference(model, q0, q1, v), "difference");
+  return v;
+}
+
+/// q = 0 with every quaternion the identity (1, 0, 0, 0): the configuration the model was described in.
+template <typename Scalar>
+VectorX<Scalar> neutralConfiguration(const Model<Scalar>& model) {
+  VectorX<Scalar> q = VectorX<Scalar>::Zero(model.nq());
+  for (BodyIndex i(0); i < model.dof(); ++i) {
+    const BodyPlacement rule = model.bodyPlacement(i);
+    if (rule == BodyPlacement::FreeFlyer || rule == BodyPlacement::Spherical)
+      q[model.configurationIndexOfBody(i) + (rule == BodyPlacement::FreeFlyer ? 3 : 0)] = Scalar(1);
+  }
+  return q;
+}
+
+/// A random configuration: one-DoF coordinates uniform within their limits where both are finite,
+/// else in [−π, π] (rotations) or [−1, 1] (translations, and a free-flyer's or planar joint's
+/// position); quaternions uniform on the unit sphere.
+template <typename Scalar, typename Generator>
+VectorX<Scalar> randomConfiguration(const Model<Scalar>& model, Generator& rng) {
+  using std::isfinite;
+  const Scalar pi = Scalar(3.14159265358979323846);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  VectorX<Scalar> q = neutralConfiguration(model);
+  auto random_quaternion = [&](int at) {
+    Eigen::Matrix<Scalar, 4, 1> quat;
+    do {
+      for (int c = 0; c < 4; ++c) quat[c] = Scalar(normal(rng));
+    } while (!(quat.norm() > Scalar(1e-3)));
+    q.template segment<4>(at) = quat.normalized();
+  };
+  for (BodyIndex i(0); i < model.dof(); ++i) {
+    const int k = model.configurationIndexOfBody(i);
+    switch (model.bodyPlacement(i)) {
+      case BodyPlacement::OneDof: {
+        const JointDescription<Scalar>& j = model.joint(model.jointOfBody(i));
+        const bool rotation = !isPrismaticKind(model.bodyJointKind(i));
+        const Scalar lo = j.limits.lower, hi = j.limits.upper;
+        const bool limited = j.type != JointType::Planar && isfinite(lo) && isfinite(hi) && lo < hi;
+        const Scalar half = limited ? (hi - lo) / 2 : (rotation ? pi : Scalar(1));
+        const Scalar mid = limited ? (hi + lo) / 2 : Scalar(0);
+        q[k] = mid + half * Scalar(unit(rng));
+        break;
+      }
+      case BodyPlacement::FreeFlyer:
+        for (int c = 0; c < 3; ++c) q[k + c] = Scalar(unit(rng));
+        random_quaternion(k + 3);
+        break;
+      case BodyPlacement::Spherical: random_quaternion(k); break;
+      case BodyPlacement::SameAsParent: break;
+    }
+  }
+  return q;
+}
+
+}  // namespace vereshchagin

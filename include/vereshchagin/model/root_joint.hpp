@@ -1,0 +1,57 @@
+#pragma once
+// The joint between the world and a model's root link, chosen when the model is loaded (URDF cannot
+// say it): fixed (the default), a free-flyer (legged robots, humanoids, anything in flight) or a planar
+// joint in the world's xy plane (a mobile base on the floor).
+//
+//   Model<double> robot = withRootJoint(arm, RootJoint::Planar);   // or loadUrdfFile(path, RootJoint::Planar)
+//
+// The new root link is a massless "world"; the new joint is "root_joint", at the identity: at the
+// neutral configuration every link is where the fixed-base model has it.
+
+#include <string>
+
+#include "vereshchagin/model/model_builder.hpp"
+
+namespace vereshchagin {
+
+enum class RootJoint { Fixed, FreeFlyer, Planar };
+
+/// "fixed", "floating", "planar": the words of the CLI task's "base" key.
+inline const char* rootJointName(RootJoint root) {
+  switch (root) {
+    case RootJoint::Fixed: return "fixed";
+    case RootJoint::FreeFlyer: return "floating";
+    case RootJoint::Planar: return "planar";
+  }
+  return "?";
+}
+
+/// The name of the link and of the joint that withRootJoint adds.
+inline const char* rootWorldLinkName() { return "world"; }
+inline const char* rootJointNameInModel() { return "root_joint"; }
+
+/// The model with its root link attached to a new massless link "world" by a joint "root_joint" of the
+/// given kind (RootJoint::Fixed returns the model unchanged). Throws ModelError when the model already
+/// has a link "world" or a joint "root_joint".
+template <typename Scalar>
+Model<Scalar> withRootJoint(const Model<Scalar>& model, RootJoint root, const BuildOptions& options = BuildOptions()) {
+  if (root == RootJoint::Fixed) return model;
+  const std::string world = rootWorldLinkName(), joint = rootJointNameInModel();
+  if (model.hasLink(world))
+    throw ModelError(std::string("a ") + rootJointName(root) + " root joint needs a new root link '" + world +
+                     "', but the model already has a link of that name (its root link is '" + model.rootLinkName() +
+                     "'); load it with a fixed base, or rename that link");
+  for (const auto& j : model.jointDescriptions())
+    if (j.name == joint)
+      throw ModelError(std::string("a ") + rootJointName(root) + " root joint is named '" + joint +
+                       "', but the model already has a joint of that name");
+  ModelBuilder<Scalar> builder;
+  builder.addLink(world);
+  for (const auto& l : model.linkDescriptions()) builder.addLink(l);
+  builder.addJoint(joint, root == RootJoint::FreeFlyer ? JointType::Floating : JointType::Planar, world,
+                   model.rootLinkName(), Transform<Scalar>(), Vector3<Scalar>::UnitZ());
+  for (const auto& j : model.jointDescriptions()) builder.addJoint(j);
+  return builder.build(options);
+}
+
+}  // namespace vereshchagin
