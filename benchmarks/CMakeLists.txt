@@ -5,6 +5,8 @@
 #                              intermediate links, FK/RNEA/CRBA/ABA, and KDL on the same chains
 #   vereshchagin_bench_kuka    robots/kuka_lwr.urdf, regular poses and the stretched singularity,
 #                              repeated (medians), with KDL in the same run (needs vereshchagin::urdf)
+#   vereshchagin_bench_floating the KUKA on a free-flyer against the same arm behind six one-DoF joints, and
+#                              the biped (robots/biped_12dof.urdf) floating and fixed, both soles held
 #   vereshchagin_profile_kuka  a plain driver (no Google Benchmark) for valgrind --tool=callgrind / perf
 #
 # KDL (liborocos-kdl-dev) is optional: when find_package(orocos_kdl) succeeds, its rows are compiled
@@ -47,6 +49,8 @@ vereshchagin_add_benchmark(vereshchagin_bench_chains SOURCES bench_chains.cpp LI
 
 if(TARGET vereshchagin::urdf)
   vereshchagin_add_benchmark(vereshchagin_bench_kuka SOURCES bench_kuka.cpp
+                             LIBRARIES vereshchagin::urdf benchmark::benchmark)
+  vereshchagin_add_benchmark(vereshchagin_bench_floating SOURCES bench_floating.cpp
                              LIBRARIES vereshchagin::urdf benchmark::benchmark)
   vereshchagin_add_benchmark(vereshchagin_profile_kuka SOURCES profile_kuka.cpp LIBRARIES vereshchagin::urdf)
   # Line-level debug information for callgrind_annotate / perf report; the code is the same -O3 code.

@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
-"""Turn the Google Benchmark JSON of vereshchagin_bench_kuka / vereshchagin_bench_chains into the
+"""Turn the Google Benchmark JSON of vereshchagin_bench_kuka / _chains / _floating into the
 plots of docs/figures/ and the Markdown tables of docs/benchmarks.md.
 
-    python3 benchmarks/plot_benchmarks.py --out docs/figures --tables tables.md kuka.json chains.json
+    python3 benchmarks/plot_benchmarks.py --out docs/figures --tables tables.md kuka.json chains.json floating.json
     python3 benchmarks/plot_benchmarks.py --merge kuka.bench.json kuka.bench.r1.json kuka.bench.r2.json
     python3 benchmarks/plot_benchmarks.py --builds bench=kuka.bench.json bench-clang=kuka.bench-clang.json
 
@@ -282,6 +282,38 @@ def plot_speedup_kuka(rows, out, written):
     save(fig, out, "speedup_kdl_kuka.png", written)
 
 
+FLOATING = [("kuka_freeflyer", 6, "KUKA on a\nfree-flyer, m = 6"), ("kuka_six_joints", 6, "KUKA behind six\n1-DoF joints, m = 6"),
+            ("biped_floating", 12, "biped floating,\nsoles held, m = 12"), ("biped_fixed", 12, "biped, pelvis fixed,\nsoles held, m = 12")]
+
+
+def plot_floating(rows, out, written):
+    """bench_floating: time per call of each policy, and the free-flyer / six-joints ratio."""
+    groups = [(label, [get(rows, "HD", p, robot, None, m) for p in POLICIES]) for robot, m, label in FLOATING]
+    if not any(any(r) for _, r in groups):
+        return
+    fig, ax = plt.subplots(figsize=(9, 4.2))
+    width = 0.26
+    for j, p in enumerate(POLICIES):
+        xs = [i + (j - 1) * width for i in range(len(groups))]
+        ys = [r[j].ns / 1e3 if r[j] else 0 for _, r in groups]
+        bars = ax.bar(xs, ys, width, label=p, color=STYLE[p]["color"])
+        for b, y in zip(bars, ys):
+            ax.annotate("%.2f" % y, (b.get_x() + b.get_width() / 2, y), ha="center", va="bottom", fontsize=7)
+    ratios = []
+    for p in POLICIES:
+        a, b = get(rows, "HD", p, "kuka_freeflyer", None, 6), get(rows, "HD", p, "kuka_six_joints", None, 6)
+        if a and b:
+            ratios.append("%s %.2f" % (p, a.ns / b.ns))
+    ax.set_xticks(range(len(groups)))
+    ax.set_xticklabels([g[0] for g in groups], fontsize=8)
+    ax.set_ylabel("median CPU time per call [µs]")
+    ax.set_title("Floating bases: free-flyer / six 1-DoF joints = " + ", ".join(ratios) + " (target ≤ 1.2)", fontsize=9)
+    ax.legend()
+    ax.grid(True, axis="y", alpha=0.3)
+    fig.tight_layout()
+    save(fig, out, "floating_base.png", written)
+
+
 def plot_speedup_chains(rows, out, written):
     sizes = chain_sizes(rows)
     if not sizes or not get(rows, "KDL_HD", None, "chain", sizes[0], 0):
@@ -394,6 +426,28 @@ def tables(rows, context):
             out("Repetition spread (max − min) / median: largest %.0f %% (%s); median row %.0f %%.\n" % (
                 100 * (worst[1].spread[1] - worst[1].spread[0]) / worst[1].ns, worst[1].name,
                 100 * sorted((r.spread[1] - r.spread[0]) / r.ns for _, r in spreads)[len(spreads) // 2]))
+    if get(rows, "HD", "LdltRankOne", "kuka_freeflyer", None, 6):
+        out("### Floating bases (median CPU time per call; bench_floating)\n")
+        out("| robot | nv | m | Svd | LdltRankOne | Rrqr | ABA | rank |")
+        out("|---|---|---|---|---|---|---|---|")
+        for robot, m_task, label in FLOATING:
+            for m in (0, m_task):
+                r = [get(rows, "HD", p, robot, None, m) for p in POLICIES]
+                a = get(rows, "ABA", None, robot, None, 0) if m == 0 else None
+                nv = next((x.n for x in r if x), "—")
+                out("| %s | %s | %d | %s | %s | %s | %s | %s |" % (
+                    label.replace("\n", " "), nv, m, *[fmt_time(x.ns if x else None) for x in r],
+                    fmt_time(a.ns) if a else "", r[0].rank if r[0] and r[0].rank is not None else "—"))
+        out("")
+        out("| ratio (same run) | Svd | LdltRankOne | Rrqr | ABA |")
+        out("|---|---|---|---|---|")
+        for label, num, den, m in (("free-flyer / six 1-DoF joints, m = 6 (target ≤ 1.2)", "kuka_freeflyer", "kuka_six_joints", 6),
+                                   ("free-flyer / six 1-DoF joints, m = 0", "kuka_freeflyer", "kuka_six_joints", 0),
+                                   ("biped floating / pelvis fixed, m = 12", "biped_floating", "biped_fixed", 12)):
+            cells = [fmt_ratio(get(rows, "HD", p, num, None, m), get(rows, "HD", p, den, None, m)) for p in POLICIES]
+            aba = fmt_ratio(get(rows, "ABA", None, num, None, 0), get(rows, "ABA", None, den, None, 0)) if m == 0 else ""
+            out("| %s | %s | %s | %s | %s |" % (label, *cells, aba))
+        out("")
     sizes = chain_sizes(rows)
     if sizes:
         out("### Generated chains, tip constraints (median CPU time per call)\n")
@@ -539,6 +593,7 @@ def main(argv):
     plot_speedup_kuka(rows, args.out, written)
     plot_speedup_chains(rows, args.out, written)
     plot_spread(rows, args.out, written)
+    plot_floating(rows, args.out, written)
     text = tables(rows, context)
     if args.tables:
         with open(args.tables, "w") as f:

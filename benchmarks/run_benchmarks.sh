@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Builds the benchmarks (preset `bench`: -O3 -DNDEBUG), runs both programs with JSON output, records
+# Builds the benchmarks (preset `bench`: -O3 -DNDEBUG), runs the three programs with JSON output, records
 # the machine, and draws docs/figures/ (PNG) plus the Markdown tables used in docs/benchmarks.md.
 #
 #   benchmarks/run_benchmarks.sh                 # everything, about 4 minutes on 2 cores
@@ -7,9 +7,9 @@
 #   BENCH_PRESET=bench-clang benchmarks/run_benchmarks.sh    # another build (bench-native, bench-clang)
 #   BENCH_PRESETS='bench bench-native bench-clang' benchmarks/run_benchmarks.sh   # builds compared
 #
-# Results: build/<preset>/results/{machine.txt,kuka.json,chains.json,tables.md}; for the reference build
+# Results: build/<preset>/results/{machine.txt,kuka.json,chains.json,floating.json,tables.md}; for the reference build
 # `bench` the JSON files are also copied to docs/figures/ so that the plots can be redrawn without
-# re-running (python3 benchmarks/plot_benchmarks.py --out docs/figures docs/figures/kuka.json docs/figures/chains.json).
+# re-running (python3 benchmarks/plot_benchmarks.py --out docs/figures docs/figures/{kuka,chains,floating}.json).
 #
 # BENCH_PRESETS (several builds): only the KUKA program, of every build in turn, in BENCH_ROUNDS rounds
 # (default 3) of 3 repetitions each, so that a burst of load hits all builds alike; the medians over all
@@ -93,14 +93,17 @@ echo "load after kuka: $(cut -d' ' -f1-3 /proc/loadavg)" >> "$results/machine.tx
 "$bin/vereshchagin_bench_chains" "${filter[@]}" --benchmark_report_aggregates_only=true \
   --benchmark_out="$results/chains.json" --benchmark_out_format=json "$@"
 echo "load after chains: $(cut -d' ' -f1-3 /proc/loadavg)" >> "$results/machine.txt"
+# Floating bases: as the KUKA program (9 repetitions, interleaved, medians).
+"$bin/vereshchagin_bench_floating" "${filter[@]}" --benchmark_out="$results/floating.json" --benchmark_out_format=json "$@"
+echo "load after floating: $(cut -d' ' -f1-3 /proc/loadavg)" >> "$results/machine.txt"
 
 # The data behind docs/benchmarks.md, kept next to the figures (compact JSON, same content).
-for f in kuka chains; do
+for f in kuka chains floating; do
   "$python" -c 'import json, sys; json.dump(json.load(open(sys.argv[1])), open(sys.argv[2], "w"), separators=(",", ":"))' \
     "$results/$f.json" "$figures/$f.json"
 done
 cp "$results/machine.txt" "$figures/machine.txt"
 "$python" benchmarks/plot_benchmarks.py --out "$figures" --tables "$results/tables.md" \
-  "$results/kuka.json" "$results/chains.json" > /dev/null
+  "$results/kuka.json" "$results/chains.json" "$results/floating.json" > /dev/null
 cat "$results/machine.txt"
 echo "tables: $results/tables.md; figures: $figures/"

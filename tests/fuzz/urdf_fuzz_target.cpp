@@ -15,12 +15,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (bool physical : {true, false}) {
     UrdfOptions options;
     options.build.require_physical_inertia = physical;
+    options.root_joint = physical ? RootJoint::Fixed : RootJoint::FreeFlyer;
     try {
       const Model<double> model = loadUrdfString(xml, options);
       Workspace<double> ws(model);
-      const VectorX<double> zero = VectorX<double>::Zero(model.dof());
-      VectorX<double> qdd(model.dof());
-      (void)aba(model, ws, zero, zero, zero, Vector3<double>(0, 0, -9.81), qdd);  // may report an indefinite M
+      const VectorX<double> q = neutralConfiguration(model);
+      const VectorX<double> zero = VectorX<double>::Zero(model.nv());
+      VectorX<double> qdd(model.nv());
+      (void)aba(model, ws, q, zero, zero, Vector3<double>(0, 0, -9.81), qdd);  // may report an indefinite M
     } catch (const ModelError&) {
       // rejected with a message: fine
     }
