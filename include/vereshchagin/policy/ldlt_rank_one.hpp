@@ -36,6 +36,7 @@ class LdltRankOne : public CouplingPolicyBase<LdltRankOne<ScalarT, MaxRowsT>, Sc
     pivots_.setZero(m);
     scaled_pivots_.setZero(m);
     z_.setZero(m);
+    magnitude_.setZero(m);
   }
   void setZero() {
     this->setZeroBase();
@@ -47,27 +48,41 @@ class LdltRankOne : public CouplingPolicyBase<LdltRankOne<ScalarT, MaxRowsT>, Sc
     this->addToDiagonal(w, sigma, begin);
     matchDerivativeSizes(pivots_, this->like_);  // AutoDiff only (see coupling_policy_base.hpp)
     matchDerivativeSizes(lower_, this->like_);
+    using std::abs;
     const int count = static_cast<int>(w.size());
     const int end = begin + count;
     z_.segment(begin, count) = w;
     // A pivot entry at rounding level of the update is treated as zero when its column holds nothing
-    // yet; otherwise 1/p would fill the column with noise.
-    // (Compared squared: |p| ≤ tiny ⇔ p² ≤ tiny², without a square root per joint.)
-    Scalar tiny_factor = Scalar(count) * std::numeric_limits<Scalar>::epsilon();
+    // yet: an empty column absorbs the rest of the update, so a column of noise would take the update
+    // away from the columns after it (and report a kept direction as lost). The rounding level of z_j
+    // is that of everything that went into it: |w_j| plus the |p L_ij| subtracted by the columns
+    // before (a cancellation leaves noise of that size, not of |w|), and at least ‖w‖. An entry L_ij
+    // made by a small pivot carries the noise of z_i amplified by 1/p, which that sum does not see:
+    // hence the margin of 64 (a planar base under rows that only it moves gave 30 ε |p L|; a real
+    // pivot that small would be lost at any threshold). (Compared squared: no square root.)
+    Scalar tiny_factor = Scalar(64 * count) * std::numeric_limits<Scalar>::epsilon();
     matchDerivativeSize(tiny_factor, this->like_);
-    const Scalar tiny_squared = tiny_factor * tiny_factor * z_.segment(begin, count).squaredNorm();
+    const Scalar w_norm_squared = z_.segment(begin, count).squaredNorm();
+    magnitude_.segment(begin, count) = w.cwiseAbs();
+    matchDerivativeSizes(magnitude_, this->like_);
     Scalar alpha = sigma;
     for (int j = begin; j < end && alpha > Scalar(0); ++j) {
       const Scalar p = z_[j];
       const Scalar dj = pivots_[j];
-      if (p == Scalar(0) || (p * p <= tiny_squared && !(dj > Scalar(0)))) continue;
+      if (p == Scalar(0)) continue;
+      if (!(dj > Scalar(0))) {
+        const Scalar level_squared = tiny_factor * tiny_factor * (w_norm_squared + magnitude_[j] * magnitude_[j]);
+        if (p * p <= level_squared) continue;
+      }
       const Scalar d_new = dj + alpha * p * p;
       const Scalar d_new_inv = Scalar(1) / d_new;
       const Scalar beta = alpha * p * d_new_inv;
       alpha = alpha * dj * d_new_inv;  // becomes 0 when the column was empty: the update is fully absorbed
       pivots_[j] = d_new;
       for (int i = j + 1; i < end; ++i) {
-        z_[i] -= p * lower_(i, j);
+        const Scalar taken = p * lower_(i, j);
+        z_[i] -= taken;
+        magnitude_[i] += abs(taken);
         lower_(i, j) += beta * z_[i];
       }
     }
@@ -114,6 +129,7 @@ class LdltRankOne : public CouplingPolicyBase<LdltRankOne<ScalarT, MaxRowsT>, Sc
   Matrix lower_;
   mutable Matrix scaled_lower_;  // scratch of reconstruct()
   Vector pivots_, scaled_pivots_, z_;
+  Vector magnitude_;  // scratch of rankUpdate: the rounding level of each entry of z_
 };
 
 }  // namespace vereshchagin
