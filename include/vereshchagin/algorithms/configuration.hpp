@@ -6,7 +6,8 @@
 // integrate(q0, difference(q0, q1), 1) = q1. Quaternions come out of unit norm.
 //
 // The Status overloads write into a caller's vector and allocate nothing; the value overloads
-// allocate and throw std::invalid_argument with describe(status).
+// allocate and throw std::invalid_argument with describe(status). Both check q as every algorithm
+// does (nq finite entries, quaternions of unit norm within kQuaternionNormTolerance).
 
 #include <cmath>
 #include <random>
@@ -94,7 +95,7 @@ void throwIfFailed(const Status& s, const char* function) {
 template <typename Scalar>
 Status integrate(const Model<Scalar>& model, const ConstVectorRef<Scalar>& q, const ConstVectorRef<Scalar>& v,
                  const Scalar& dt, VectorRef<Scalar> q_out) {
-  Status s = detail::checkJointVector(q, model.nq(), InputError::ConfigurationSize, InputError::NonFiniteConfiguration);
+  Status s = detail::checkConfigurationVector(model, q);
   if (s.ok()) s = detail::checkJointVector(v, model.nv(), InputError::VelocitySize, InputError::NonFiniteVelocity);
   if (s.ok() && !detail::isFiniteScalar(dt)) s = Status::failure(InputError::NonFiniteVelocity);
   if (s.ok()) s = detail::checkOutputSize(q_out.size(), 1, model.nq(), 1);
@@ -129,8 +130,8 @@ Status integrate(const Model<Scalar>& model, const ConstVectorRef<Scalar>& q, co
 template <typename Scalar>
 Status difference(const Model<Scalar>& model, const ConstVectorRef<Scalar>& q0, const ConstVectorRef<Scalar>& q1,
                   VectorRef<Scalar> v) {
-  Status s = detail::checkJointVector(q0, model.nq(), InputError::ConfigurationSize, InputError::NonFiniteConfiguration);
-  if (s.ok()) s = detail::checkJointVector(q1, model.nq(), InputError::ConfigurationSize, InputError::NonFiniteConfiguration);
+  Status s = detail::checkConfigurationVector(model, q0);
+  if (s.ok()) s = detail::checkConfigurationVector(model, q1);
   if (s.ok()) s = detail::checkOutputSize(v.size(), 1, model.nv(), 1);
   if (!s.ok()) return s;
   auto unit = [](const Eigen::Matrix<Scalar, 4, 1>& quat) { return Eigen::Matrix<Scalar, 4, 1>(quat.normalized()); };

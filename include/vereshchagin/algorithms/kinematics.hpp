@@ -97,14 +97,13 @@ void requireLink(const Model<Scalar>& model, LinkIndex link, const char* functio
 
 namespace detail {
 
-/// The workspace and q (every algorithm's first checks): nq finite entries, every quaternion (qw, qx, qy,
-/// qz) of unit norm within kQuaternionNormTolerance (row = the quaternion's first entry in q).
+/// q of nq finite entries, every quaternion (qw, qx, qy, qz) of unit norm within kQuaternionNormTolerance
+/// (row = the quaternion's first entry in q).
 template <typename Scalar>
-Status checkConfiguration(const Model<Scalar>& model, const Workspace<Scalar>& ws, const ConstVectorRef<Scalar>& q) {
+Status checkConfigurationVector(const Model<Scalar>& model, const ConstVectorRef<Scalar>& q) {
   using std::abs;
   using std::sqrt;
-  Status s = checkWorkspace(ws.fits(model));
-  if (s.ok()) s = checkJointVector(q, model.nq(), InputError::ConfigurationSize, InputError::NonFiniteConfiguration);
+  const Status s = checkJointVector(q, model.nq(), InputError::ConfigurationSize, InputError::NonFiniteConfiguration);
   if (!s.ok() || model.nq() == model.dof()) return s;
   for (BodyIndex i(0); i < model.dof(); ++i) {
     const BodyPlacement rule = model.bodyPlacement(i);
@@ -115,6 +114,13 @@ Status checkConfiguration(const Model<Scalar>& model, const Workspace<Scalar>& w
       return Status::failure(InputError::NonUnitQuaternion, -1, k);
   }
   return s;
+}
+
+/// The workspace and q (every algorithm's first checks).
+template <typename Scalar>
+Status checkConfiguration(const Model<Scalar>& model, const Workspace<Scalar>& ws, const ConstVectorRef<Scalar>& q) {
+  const Status s = checkWorkspace(ws.fits(model));
+  return s.ok() ? checkConfigurationVector(model, q) : s;
 }
 
 }  // namespace detail
