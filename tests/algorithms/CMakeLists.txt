@@ -5,4 +5,5 @@ vereshchagin_add_test_executable(algorithms_tests SOURCES
   input_check_test.cpp
   no_allocation_test.cpp
   scalar_types_test.cpp
+  floating_base_test.cpp
   LIBRARIES GTest::gmock)
