@@ -14,27 +14,31 @@ namespace detail {
 
 // The sweeps without the argument checks (callers have checked).
 
+/// The pose in its parent of a body whose placement is not BodyPlacement::OneDof: the first body of a
+/// free-flyer or spherical joint (from its quaternion), or a later one (the identity).
 template <typename Scalar>
-Transform<Scalar> bodyInParent(const Model<Scalar>& model, BodyIndex i, const ConstVectorRef<Scalar>& q) {
+Transform<Scalar> multiDofPlacement(const Model<Scalar>& model, BodyIndex i, const ConstVectorRef<Scalar>& q) {
   const int k = model.configurationIndexOfBody(i);
   switch (model.bodyPlacement(i)) {
-    case BodyPlacement::OneDof:
-      return displacedPlacement(model.treePlacement(i), model.bodyJointKind(i), model.bodyJointAxis(i), q[k]);
     case BodyPlacement::FreeFlyer:
       return model.treePlacement(i) *
              Transform<Scalar>(rotationFromQuaternion(q[k + 3], q[k + 4], q[k + 5], q[k + 6]), q.template segment<3>(k));
     case BodyPlacement::Spherical:
       return model.treePlacement(i) *
              Transform<Scalar>::fromRotation(rotationFromQuaternion(q[k], q[k + 1], q[k + 2], q[k + 3]));
-    case BodyPlacement::SameAsParent: break;
+    default: return Transform<Scalar>();
   }
-  return Transform<Scalar>();
 }
 
+// One-DoF bodies first in every test: the sweeps of a model without multi-DoF joints stay as they were.
 template <typename Scalar>
 void positionSweep(const Model<Scalar>& model, Workspace<Scalar>& ws, const ConstVectorRef<Scalar>& q) {
   for (BodyIndex i(0); i < model.dof(); ++i) {
-    ws.x_parent[i] = bodyInParent(model, i, q);
+    if (model.bodyPlacement(i) == BodyPlacement::OneDof)
+      ws.x_parent[i] = displacedPlacement(model.treePlacement(i), model.bodyJointKind(i), model.bodyJointAxis(i),
+                                          q[model.configurationIndexOfBody(i)]);
+    else
+      ws.x_parent[i] = multiDofPlacement(model, i, q);
     const BodyIndex p = model.parent(i);
     ws.x_base[i] = p == kRootBody ? ws.x_parent[i] : ws.x_base[p] * ws.x_parent[i];
   }
@@ -49,28 +53,24 @@ Motion<Scalar> multiDofJointVelocity(const Model<Scalar>& model, BodyIndex i, co
 }
 
 // c_i = v_i × v_J, the velocity-product acceleration of the joint. For a free-flyer or spherical joint
-// the whole joint's term sits on its first body: v_last × v_J = v_in × v_J (model/joint_kind.hpp).
+// the whole joint's term sits on its first body: v_last × v_J = v_in × v_J (model/joint_kind.hpp), and
+// its later bodies (the same frame as their parent) get none.
 template <typename Scalar>
 void velocitySweep(const Model<Scalar>& model, Workspace<Scalar>& ws, const ConstVectorRef<Scalar>& qd) {
   for (BodyIndex i(0); i < model.dof(); ++i) {
     const BodyIndex p = model.parent(i);
     const Motion<Scalar> joint_velocity = model.motionSubspace(i) * qd[i];
-    switch (model.bodyPlacement(i)) {
-      case BodyPlacement::OneDof:
-        ws.v[i] = p == kRootBody ? joint_velocity : ws.x_parent[i].applyInverse(ws.v[p]) + joint_velocity;
-        ws.c[i] = ws.v[i].cross(joint_velocity);
-        break;
-      case BodyPlacement::FreeFlyer:
-      case BodyPlacement::Spherical: {
-        const Motion<Scalar> v_in = p == kRootBody ? Motion<Scalar>() : ws.x_parent[i].applyInverse(ws.v[p]);
-        ws.v[i] = v_in + joint_velocity;
-        ws.c[i] = v_in.cross(multiDofJointVelocity(model, i, qd));
-        break;
-      }
-      case BodyPlacement::SameAsParent:
-        ws.v[i] = ws.v[p] + joint_velocity;
-        ws.c[i] = Motion<Scalar>();
-        break;
+    const BodyPlacement rule = model.bodyPlacement(i);
+    if (rule == BodyPlacement::OneDof) {
+      ws.v[i] = p == kRootBody ? joint_velocity : ws.x_parent[i].applyInverse(ws.v[p]) + joint_velocity;
+      ws.c[i] = ws.v[i].cross(joint_velocity);
+    } else if (rule == BodyPlacement::SameAsParent) {
+      ws.v[i] = ws.v[p] + joint_velocity;
+      ws.c[i] = Motion<Scalar>();
+    } else {
+      const Motion<Scalar> v_in = p == kRootBody ? Motion<Scalar>() : ws.x_parent[i].applyInverse(ws.v[p]);
+      ws.v[i] = v_in + joint_velocity;
+      ws.c[i] = v_in.cross(multiDofJointVelocity(model, i, qd));
     }
   }
 }
