@@ -251,8 +251,8 @@ def plot_speedup_kuka(rows, out, written):
         for b, y in zip(bars, ys):
             ax.annotate("%.2f" % y, (b.get_x() + b.get_width() / 2, y), ha="center", va="bottom", fontsize=7)
     ax.axhline(1.0, color="k", linewidth=0.8)
-    # Issue 6's targets on the regular pose: m = 0 >= 3x; m = 6 fastest >= 6x, Svd >= 2x.
-    targets = {"regular\nm = 0": [(3.0, "target 3×")], "regular\nm = 6": [(6.0, "target 6× (fastest)"), (2.0, "target 2× (Svd)")]}
+    # Issue 13's targets on the regular pose: m = 0 >= 3x; m = 6 fastest >= 4x, Svd >= 1.6x.
+    targets = {"regular\nm = 0": [(3.0, "target 3×")], "regular\nm = 6": [(4.0, "target 4× (fastest)"), (1.6, "target 1.6× (Svd)")]}
     for i, (label, _, _) in enumerate(groups):
         for y, text in targets.get(label, []):
             ax.plot([i - 1.5 * width, i + 1.5 * width], [y, y], color="k", linestyle="--", linewidth=1)
