@@ -70,13 +70,9 @@ Arguments parseArguments(const std::vector<std::string>& args, bool solve_option
       if (!policyKindFromName(a.policy)) throw UsageError("--policy: unknown policy '" + a.policy + "' (expected svd, ldlt or rrqr)");
     } else if (!solve_options && name == "--base") {
       const std::string b = value();
-      bool known = false;
-      for (RootJoint r : {RootJoint::Fixed, RootJoint::FreeFlyer, RootJoint::Planar})
-        if (b == rootJointName(r)) {
-          a.base = r;
-          known = true;
-        }
-      if (!known) throw UsageError("--base: unknown base '" + b + "' (expected fixed, floating or planar)");
+      const std::optional<RootJoint> base = rootJointFromName(b);
+      if (!base) throw UsageError("--base: unknown base '" + b + "' (expected fixed, floating or planar)");
+      a.base = *base;
     } else if (solve_options && name == "--format") {
       a.format = value();
       if (a.format != "json" && a.format != "text")

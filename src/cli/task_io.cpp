@@ -348,8 +348,7 @@ Task parseTask(const std::string& text, const std::string& source) {
   if (const Json* v = c.optional(doc, "tip")) task.tip = c.string(*v, "tip", "a link name");
   if (const Json* v = c.optional(doc, "base")) {
     const std::string name = c.string(*v, "base", "fixed, floating or planar");
-    for (RootJoint r : {RootJoint::Fixed, RootJoint::FreeFlyer, RootJoint::Planar})
-      if (name == rootJointName(r)) task.base = r;
+    task.base = rootJointFromName(name);
     if (!task.base) c.fail("base", "unknown base '" + name + "' (expected fixed, floating or planar)");
   }
   if (const Json* v = c.optional(doc, "gravity")) {

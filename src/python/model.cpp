@@ -34,8 +34,7 @@ bool looksLikeXml(const std::string& s) {
 
 /// "fixed", "floating" or "planar".
 RootJoint rootJointArg(const std::string& name, const char* field) {
-  for (RootJoint r : {RootJoint::Fixed, RootJoint::FreeFlyer, RootJoint::Planar})
-    if (name == rootJointName(r)) return r;
+  if (const std::optional<RootJoint> root = rootJointFromName(name)) return *root;
   throwValue(std::string(field) + ": unknown root joint '" + name + "' (expected fixed, floating or planar)");
 }
 

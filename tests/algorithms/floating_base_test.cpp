@@ -40,6 +40,7 @@
 #include "support/algorithm_test_helpers.hpp"
 #include "support/matrix_compare.hpp"
 #include "support/no_allocation.hpp"
+#include "support/robot_cases.hpp"
 
 namespace vereshchagin {
 namespace {
@@ -51,6 +52,7 @@ using Vec6 = Eigen::Matrix<double, 6, 1>;
 using test::failedWith;
 using test::isOk;
 using test::Random;
+using test::randomMultiDofTree;
 
 const Eigen::Vector3d kNoGravity = Eigen::Vector3d::Zero();
 const Eigen::Vector3d kGravity(0.0, 0.0, -9.81);
@@ -133,29 +135,6 @@ Model<double> freeBody(const RigidBodyInertia<double>& body, const Transform<dou
   return b.build();
 }
 
-/// A random tree (15 % fixed joints, a tool frame); with multi_dof, joint_2 becomes spherical and
-/// joint_4 planar (about its random axis).
-Model<double> randomTree(int links, std::uint32_t seed, double rotor_fraction, bool multi_dof, bool tree = true) {
-  RandomModelOptions o;
-  o.links = links;
-  o.tree = tree;
-  o.prismatic_fraction = 0.2;
-  o.fixed_fraction = 0.15;
-  o.rotor_inertia_fraction = rotor_fraction;
-  o.tool_frames = 1;
-  const Model<double> model = randomModel<double>(o, seed);
-  if (!multi_dof) return model;
-  ModelBuilder<double> b;
-  for (const auto& l : model.linkDescriptions()) b.addLink(l);
-  for (auto j : model.jointDescriptions()) {
-    if (j.name == "joint_2") j.type = JointType::Spherical;
-    if (j.name == "joint_4") j.type = JointType::Planar;
-    if (j.name == "joint_2" || j.name == "joint_4") j.rotor_inertia = 0.0;
-    b.addJoint(j);
-  }
-  return b.build();
-}
-
 struct Robot {
   std::string name;
   Model<double> fixed;  ///< the tree as built
@@ -169,11 +148,11 @@ Robot makeRobot(const std::string& name, const Model<double>& tree, RootJoint ro
 
 const std::vector<Robot>& robots() {
   static const std::vector<Robot> all = {
-      makeRobot("free_tree8", randomTree(8, 301, 0.0, false), RootJoint::FreeFlyer),
-      makeRobot("free_tree12_rotors", randomTree(12, 302, 0.4, false), RootJoint::FreeFlyer),
-      makeRobot("free_tree10_spherical_planar", randomTree(10, 303, 0.3, true), RootJoint::FreeFlyer),
-      makeRobot("planar_tree8", randomTree(8, 304, 0.0, false), RootJoint::Planar),
-      makeRobot("planar_chain7_spherical_planar", randomTree(7, 305, 0.2, true, false), RootJoint::Planar),
+      makeRobot("free_tree8", randomMultiDofTree(8, 301, 0.0, false), RootJoint::FreeFlyer),
+      makeRobot("free_tree12_rotors", randomMultiDofTree(12, 302, 0.4, false), RootJoint::FreeFlyer),
+      makeRobot("free_tree10_spherical_planar", randomMultiDofTree(10, 303, 0.3, true), RootJoint::FreeFlyer),
+      makeRobot("planar_tree8", randomMultiDofTree(8, 304, 0.0, false), RootJoint::Planar),
+      makeRobot("planar_chain7_spherical_planar", randomMultiDofTree(7, 305, 0.2, true, false), RootJoint::Planar),
   };
   return all;
 }
@@ -612,7 +591,7 @@ TEST(FloatingMomentum, IntegrationConservesItToTheIntegratorsOrder) {
 TEST(FloatingHeavyBase, ArmAccelerationsTendToTheFixedBaseArm) {
   for (bool tree : {false, true}) {
     SCOPED_TRACE(tree ? "tree" : "chain");
-    const Model<double> arm = randomTree(tree ? 8 : 6, tree ? 402 : 401, 0.3, false, tree);
+    const Model<double> arm = randomMultiDofTree(tree ? 8 : 6, tree ? 402 : 401, 0.3, false, tree);
     const int n = arm.nv();
     Random rng(403);
     const State s = floatingState(arm, rng);

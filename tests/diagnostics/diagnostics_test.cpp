@@ -12,6 +12,7 @@
 #include <Eigen/SVD>
 
 #include "support/random.hpp"
+#include "support/solver_test_support.hpp"
 #include "support/status_assertions.hpp"
 #include "vereshchagin/diagnostics/words.hpp"
 #include "vereshchagin/io/urdf.hpp"
@@ -21,6 +22,8 @@ namespace {
 
 using namespace vereshchagin;
 using test::isOk;
+using test::constraintJacobian;
+using test::referenceRank;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
@@ -35,41 +38,6 @@ AccelerationConstraint<double> constraintSet(LinkIndex link, ReferenceFrame fram
   c.directions = directions;
   c.acceleration_energy = VectorXd::Zero(directions.cols());
   return c;
-}
-
-// Jc = AᵀJ, every set's rows in order.
-MatrixXd constraintJacobian(const Model<double>& model, const VectorXd& q, const AccelerationConstraints<double>& sets) {
-  Workspace<double> ws(model);
-  EXPECT_TRUE(isOk(forwardKinematics(model, ws, q)));
-  MatrixXd jc(constraintRowCount(sets), model.dof());
-  MatrixXd j(6, model.dof());
-  int row = 0;
-  for (const auto& s : sets) {
-    EXPECT_TRUE(isOk(linkJacobian(model, ws, s.link, s.frame, j)));
-    jc.middleRows(row, s.directions.cols()) = s.directions.transpose() * j;
-    row += static_cast<int>(s.directions.cols());
-  }
-  return jc;
-}
-
-// Ground truth rank of AᵀJ (rows normalised, so the units of a row do not matter). Returns −1 when a
-// singular value ratio lies in the grey zone where no threshold can be called right.
-int referenceRank(const MatrixXd& jc) {
-  MatrixXd normalised = jc;
-  for (int r = 0; r < jc.rows(); ++r) {
-    const double n = jc.row(r).norm();
-    normalised.row(r) = n > 1e-12 ? MatrixXd(jc.row(r) / n) : MatrixXd::Zero(1, jc.cols());
-  }
-  Eigen::JacobiSVD<MatrixXd> svd(normalised);
-  const VectorXd s = svd.singularValues();
-  if (s.size() == 0 || s[0] == 0.0) return 0;
-  int rank = 0;
-  for (int k = 0; k < s.size(); ++k) {
-    const double ratio = s[k] / s[0];
-    if (ratio > 1e-10 && ratio < 1e-4) return -1;
-    rank += ratio >= 1e-4 ? 1 : 0;
-  }
-  return rank;
 }
 
 struct Case {

@@ -43,32 +43,11 @@ using Eigen::VectorXd;
 using test::Oracle;
 using test::PolicyKind;
 using test::Problem;
+using test::constraintJacobian;
+using test::randomMultiDofTree;
+using test::referenceRank;
 
 // --- floating-base models and states --------------------------------------------------------------
-
-/// A random tree (or chain) with tool frames; with multi_dof, joint_2 becomes spherical and joint_4
-/// planar (about its random axis), when the model has them.
-Model<double> randomTree(int links, std::uint32_t seed, double rotor_fraction, bool multi_dof, bool tree = true,
-                         double fixed_fraction = 0.15) {
-  RandomModelOptions o;
-  o.links = links;
-  o.tree = tree;
-  o.prismatic_fraction = 0.2;
-  o.fixed_fraction = fixed_fraction;
-  o.rotor_inertia_fraction = rotor_fraction;
-  o.tool_frames = 1;
-  const Model<double> model = randomModel<double>(o, seed);
-  if (!multi_dof) return model;
-  ModelBuilder<double> b;
-  for (const auto& l : model.linkDescriptions()) b.addLink(l);
-  for (auto j : model.jointDescriptions()) {
-    if (j.name == "joint_2") j.type = JointType::Spherical;
-    if (j.name == "joint_4") j.type = JointType::Planar;
-    if (j.name == "joint_2" || j.name == "joint_4") j.rotor_inertia = 0.0;
-    b.addJoint(j);
-  }
-  return b.build();
-}
 
 struct FloatingCase {
   std::string name;
@@ -77,10 +56,10 @@ struct FloatingCase {
 
 const std::vector<FloatingCase>& floatingCases() {
   static const std::vector<FloatingCase> all = {
-      {"free_tree8", withRootJoint(randomTree(8, 311, 0.0, false), RootJoint::FreeFlyer)},
-      {"free_tree14_rotors", withRootJoint(randomTree(14, 312, 0.4, false), RootJoint::FreeFlyer)},
-      {"free_tree10_spherical_planar", withRootJoint(randomTree(10, 313, 0.3, true), RootJoint::FreeFlyer)},
-      {"planar_tree9_spherical_planar", withRootJoint(randomTree(9, 314, 0.2, true), RootJoint::Planar)},
+      {"free_tree8", withRootJoint(randomMultiDofTree(8, 311, 0.0, false), RootJoint::FreeFlyer)},
+      {"free_tree14_rotors", withRootJoint(randomMultiDofTree(14, 312, 0.4, false), RootJoint::FreeFlyer)},
+      {"free_tree10_spherical_planar", withRootJoint(randomMultiDofTree(10, 313, 0.3, true), RootJoint::FreeFlyer)},
+      {"planar_tree9_spherical_planar", withRootJoint(randomMultiDofTree(9, 314, 0.2, true), RootJoint::Planar)},
   };
   return all;
 }
@@ -130,41 +109,6 @@ std::vector<test::Scenario> floatingScenarios(const Model<double>& model) {
   std::vector<test::Scenario> out = test::constraintScenarios(model, true);
   if (out.front().links.size() >= 2) out.push_back({"two branches, 6 + 6 rows", {out.front().links[0], out.front().links[1]}});
   return out;
-}
-
-/// Jc = AᵀJ, every set's rows in order.
-MatrixXd constraintJacobian(const Model<double>& model, const VectorXd& q, const AccelerationConstraints<double>& sets) {
-  Workspace<double> ws(model);
-  EXPECT_TRUE(test::isOk(forwardKinematics(model, ws, q)));
-  MatrixXd jc(constraintRowCount(sets), model.nv());
-  MatrixXd j(6, model.nv());
-  int row = 0;
-  for (const auto& s : sets) {
-    EXPECT_TRUE(test::isOk(linkJacobian(model, ws, s.link, s.frame, j)));
-    jc.middleRows(row, s.directions.cols()) = s.directions.transpose() * j;
-    row += static_cast<int>(s.directions.cols());
-  }
-  return jc;
-}
-
-/// Numerical rank of AᵀJ with rows normalised (the rule of tests/diagnostics): −1 when a singular
-/// value ratio lies in the grey zone (1e-10, 1e-4) where no threshold can be called right.
-int referenceRank(const MatrixXd& jc) {
-  MatrixXd normalised = jc;
-  for (int r = 0; r < jc.rows(); ++r) {
-    const double n = jc.row(r).norm();
-    normalised.row(r) = n > 1e-12 ? MatrixXd(jc.row(r) / n) : MatrixXd::Zero(1, jc.cols());
-  }
-  const Eigen::JacobiSVD<MatrixXd> svd(normalised);
-  const VectorXd s = svd.singularValues();
-  if (s.size() == 0 || s[0] == 0.0) return 0;
-  int rank = 0;
-  for (int k = 0; k < s.size(); ++k) {
-    const double ratio = s[k] / s[0];
-    if (ratio > 1e-10 && ratio < 1e-4) return -1;
-    rank += ratio >= 1e-4 ? 1 : 0;
-  }
-  return rank;
 }
 
 AccelerationConstraint<double> constraintSet(LinkIndex link, ReferenceFrame frame, AccelerationKind kind,
@@ -367,7 +311,7 @@ TEST_P(FloatingOracleTest, ALinkAndItsToolConstrainedTwice) {
 // six rows on link_1 and six on link_3: rank 6 (link_1's six directions) + 2 (joints 2 and 3 move
 // link_3 relative to link_1) = 8 of 12.
 TEST_P(FloatingOracleTest, MoreRowsThanJoints) {
-  const Model<double> model = withRootJoint(randomTree(3, 315, 0.3, false, false, 0.0), RootJoint::FreeFlyer);
+  const Model<double> model = withRootJoint(randomMultiDofTree(3, 315, 0.3, false, false, 0.0), RootJoint::FreeFlyer);
   ASSERT_EQ(model.nv(), 9);
   test::Random rng(4600);
   for (int trial = 0; trial < 6; ++trial) {
@@ -396,7 +340,7 @@ const std::vector<Model<double>>& smallFloatingModels() {
     for (int i = 0; i < 12; ++i) {
       const int links = 1 + i % 4;
       const RootJoint root = i % 3 == 2 ? RootJoint::Planar : RootJoint::FreeFlyer;
-      models.push_back(withRootJoint(randomTree(links, 900u + static_cast<std::uint32_t>(i), 0.2, i % 2 == 1, i % 4 == 3),
+      models.push_back(withRootJoint(randomMultiDofTree(links, 900u + static_cast<std::uint32_t>(i), 0.2, i % 2 == 1, i % 4 == 3),
                                      root));
     }
     return models;

@@ -6,6 +6,7 @@
 #include <ostream>
 #include <string>
 
+#include "vereshchagin/model/model_builder.hpp"
 #include "vereshchagin/model/random_model.hpp"
 
 namespace vereshchagin::test {
@@ -30,6 +31,31 @@ inline RobotCase robotCase(const std::string& name, int links, bool tree, std::u
   o.rotor_inertia_fraction = rotor_inertia_fraction;
   o.tool_frames = tool_frames;
   return RobotCase{name, o, seed};
+}
+
+/// A random tree (or chain): 20 % prismatic joints, `fixed_fraction` fixed, rotor inertias on
+/// `rotor_fraction` of the joints, a tool frame. With multi_dof, joint_2 becomes spherical and joint_4
+/// planar (about its random axis), without rotor inertia: the floating-base tests' robots.
+inline Model<double> randomMultiDofTree(int links, std::uint32_t seed, double rotor_fraction, bool multi_dof,
+                                                  bool tree = true, double fixed_fraction = 0.15) {
+  RandomModelOptions o;
+  o.links = links;
+  o.tree = tree;
+  o.prismatic_fraction = 0.2;
+  o.fixed_fraction = fixed_fraction;
+  o.rotor_inertia_fraction = rotor_fraction;
+  o.tool_frames = 1;
+  const Model<double> model = randomModel<double>(o, seed);
+  if (!multi_dof) return model;
+  ModelBuilder<double> b;
+  for (const auto& l : model.linkDescriptions()) b.addLink(l);
+  for (auto j : model.jointDescriptions()) {
+    if (j.name == "joint_2") j.type = JointType::Spherical;
+    if (j.name == "joint_4") j.type = JointType::Planar;
+    if (j.name == "joint_2" || j.name == "joint_4") j.rotor_inertia = 0.0;
+    b.addJoint(j);
+  }
+  return b.build();
 }
 
 }  // namespace vereshchagin::test

@@ -10,6 +10,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>
+#include <Eigen/SVD>
 
 #include "support/matrix_compare.hpp"
 
@@ -456,6 +457,39 @@ Errors checkAgainstOracle(const Model<double>& model, const Problem& p, const Or
   e.unmet = std::max(e.unmet, relativeError(out.unmet, residual));
   EXPECT_MATRIX_NEAR(out.unmet, residual, identity_tol) << "unmet() ≠ Aᵀa − b recomputed by forward kinematics";
   return e;
+}
+
+Eigen::MatrixXd constraintJacobian(const Model<double>& model, const Eigen::VectorXd& q,
+                                   const AccelerationConstraints<double>& sets) {
+  Workspace<double> ws(model);
+  EXPECT_TRUE(isOk(forwardKinematics(model, ws, q)));
+  Eigen::MatrixXd jc(constraintRowCount(sets), model.nv());
+  Eigen::MatrixXd j(6, model.nv());
+  int row = 0;
+  for (const auto& s : sets) {
+    EXPECT_TRUE(isOk(linkJacobian(model, ws, s.link, s.frame, j)));
+    jc.middleRows(row, s.directions.cols()) = s.directions.transpose() * j;
+    row += static_cast<int>(s.directions.cols());
+  }
+  return jc;
+}
+
+int referenceRank(const Eigen::MatrixXd& jc) {
+  Eigen::MatrixXd normalised = jc;
+  for (int r = 0; r < jc.rows(); ++r) {
+    const double n = jc.row(r).norm();
+    normalised.row(r) = n > 1e-12 ? Eigen::MatrixXd(jc.row(r) / n) : Eigen::MatrixXd::Zero(1, jc.cols());
+  }
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(normalised);
+  const Eigen::VectorXd s = svd.singularValues();
+  if (s.size() == 0 || s[0] == 0.0) return 0;
+  int rank = 0;
+  for (int k = 0; k < s.size(); ++k) {
+    const double ratio = s[k] / s[0];
+    if (ratio > 1e-10 && ratio < 1e-4) return -1;
+    rank += ratio >= 1e-4 ? 1 : 0;
+  }
+  return rank;
 }
 
 }  // namespace vereshchagin::test

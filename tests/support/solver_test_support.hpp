@@ -56,6 +56,13 @@ struct Oracle {
 
 Oracle kktOracle(const Model<double>& model, const Problem& problem);
 
+/// Jc = AᵀJ at q (6 × nv Jacobians), every set's rows in order.
+Eigen::MatrixXd constraintJacobian(const Model<double>& model, const Eigen::VectorXd& q,
+                                   const AccelerationConstraints<double>& sets);
+/// Ground-truth rank of Jc with its rows normalised (so that a row's units do not matter): −1 when a
+/// singular-value ratio lies in the grey zone (1e-10, 1e-4) where no threshold can be called right.
+int referenceRank(const Eigen::MatrixXd& jc);
+
 /// max |a − e| / max(1, max |e|, max |a|): the rule of support/matrix_compare.hpp.
 double relativeError(const Eigen::MatrixXd& actual, const Eigen::MatrixXd& expected);
 

@@ -8,6 +8,7 @@
 // The new root link is a massless "world"; the new joint is "root_joint", at the identity: at the
 // neutral configuration every link is where the fixed-base model has it.
 
+#include <optional>
 #include <string>
 
 #include "vereshchagin/model/model_builder.hpp"
@@ -24,6 +25,13 @@ inline const char* rootJointName(RootJoint root) {
     case RootJoint::Planar: return "planar";
   }
   return "?";
+}
+
+/// The root joint named by one of those words; none for any other string.
+inline std::optional<RootJoint> rootJointFromName(const std::string& name) {
+  for (RootJoint r : {RootJoint::Fixed, RootJoint::FreeFlyer, RootJoint::Planar})
+    if (name == rootJointName(r)) return r;
+  return std::nullopt;
 }
 
 /// The name of the link and of the joint that withRootJoint adds.
