@@ -6,7 +6,7 @@
 #   vereshchagin_bench_kuka    robots/kuka_lwr.urdf, regular poses and the stretched singularity,
 #                              repeated (medians), with KDL in the same run (needs vereshchagin::urdf)
 #   vereshchagin_bench_floating the KUKA on a free-flyer against the same arm behind six one-DoF joints, and
-#                              the biped (robots/biped_12dof.urdf) floating and fixed, both soles held
+#                              the biped (robots/biped.urdf) floating and fixed, both soles held
 #   vereshchagin_profile_kuka  a plain driver (no Google Benchmark) for valgrind --tool=callgrind / perf
 #
 # KDL (liborocos-kdl-dev) is optional: when find_package(orocos_kdl) succeeds, its rows are compiled

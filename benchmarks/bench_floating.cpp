@@ -2,7 +2,7 @@
 //   HD/<Policy>/kuka_freeflyer/m:<m>    robots/kuka_lwr.urdf on a free-flyer (nv 13, nq 14), link_7 held (m = 6)
 //   HD/<Policy>/kuka_six_joints/m:<m>   the same arm behind six one-DoF joints (x, y, z, then rotations about
 //                                       x, y, z: what KDL users are told to add), a fixed-base chain of 13
-//   HD/<Policy>/biped_floating/m:<m>    robots/biped_12dof.urdf on a free-flyer (nv 19), both soles held (m = 12)
+//   HD/<Policy>/biped_floating/m:<m>    robots/biped.urdf on a free-flyer (nv 19), both soles held (m = 12)
 //   HD/<Policy>/biped_fixed/m:<m>       the same biped with its pelvis fixed (nv 13), the same sole task
 //   ABA/<robot>                         m = 0 through aba()
 // The target: the free-flyer costs no more than six one-DoF joints, kuka_freeflyer / kuka_six_joints ≤ 1.2.
@@ -85,7 +85,7 @@ int main(int argc, char** argv) {
   const Model<double> lwr = loadUrdfFile(robots_dir + "kuka_lwr.urdf");
   const Model<double> lwr_free = withRootJoint(lwr, RootJoint::FreeFlyer);
   const Model<double> lwr_six = onSixJoints(lwr);
-  const Model<double> biped = loadUrdfFile(robots_dir + "biped_12dof.urdf");
+  const Model<double> biped = loadUrdfFile(robots_dir + "biped.urdf");
   const Model<double> biped_free = withRootJoint(biped, RootJoint::FreeFlyer);
   const std::vector<State> arm = kukaStates(false), legs = bipedJointStates(biped);
 

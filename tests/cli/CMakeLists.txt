@@ -72,7 +72,7 @@ cli_test(info.kuka_floating ARGS info ${kuka} --base floating EXIT 0
          STDOUT_HAS "root link    world" "DoF          13" "nq, nv       14, 13" "root_joint" "floating" "world -> link_0"
                     "7/6    joint_a1" "13/12  joint_a7")
 cli_test(info.base_unknown ARGS info ${kuka} --base flying EXIT 2 STDERR_HAS "--base: unknown base 'flying'")
-cli_test(info.biped ARGS info robots/biped_12dof.urdf --base floating EXIT 0
+cli_test(info.biped ARGS info robots/biped.urdf --base floating EXIT 0
          STDOUT_HAS "root link    world" "nq, nv       20, 19" "left_sole" "right_sole")
 cli_test(info.tree ARGS info robots/torso_two_arms.urdf EXIT 0
          STDOUT_HAS "root link    torso" "left_tool0, right_tool0" "DoF          9" "total mass   38.9 kg"

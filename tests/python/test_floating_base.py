@@ -51,12 +51,12 @@ def test_sizes_names_and_loader_option():
     assert (planar.nq, planar.nv) == (10, 10)
     mobile = vs.Model.from_urdf(robot("kuka_lwr_mobile.urdf"))
     assert mobile.movable_joint_names[0] == "base_planar" and mobile.nv == 10
-    biped = vs.Model.from_urdf(robot("biped_12dof.urdf"), root_joint="floating")
+    biped = vs.Model.from_urdf(robot("biped.urdf"), root_joint="floating")
     assert (biped.nq, biped.nv) == (20, 19)
 
 
 def test_manifold_helpers_invert_each_other():
-    model = vs.Model.from_urdf(robot("biped_12dof.urdf"), root_joint="floating")
+    model = vs.Model.from_urdf(robot("biped.urdf"), root_joint="floating")
     rng = np.random.default_rng(4)
     for seed in range(5):
         q = model.random_configuration(seed=seed)

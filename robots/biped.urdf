@@ -4,7 +4,7 @@
      Frames: x forward, y left, z up; every joint frame is parallel to the pelvis frame at q = 0.
      Massless sole frames `left_sole` / `right_sole` at the bottom centre of each foot, z = -0.85 m
      below the pelvis origin at q = 0. All inertias are uniform solids about their centre. See README.md. -->
-<robot name="biped_12dof">
+<robot name="biped">
   <!-- root; a free-flyer joint is attached to it by the loader -->
   <!-- solid box 0.16 x 0.26 x 0.12 m (x y z), 8 kg, centred on the link origin -->
   <link name="pelvis">
