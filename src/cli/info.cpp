@@ -46,7 +46,7 @@ void summary(Listing& out, const Model<double>& model, const std::string& urdf_p
   out.line("root link    " + model.rootLinkName());
   out.line("tip links    " + tips);
   out.line(format("DoF          %d", model.dof()));
-  if (model.nq() != model.dof() || model.movableJointCount() != model.dof())
+  if (model.hasMultiDofJoints())
     out.line(format("nq, nv       %d, %d (q has quaternions or multi-DoF joints; qd, qdd and tau have nv)", model.nq(),
                     model.nv()));
   out.line(format("total mass   %.6g kg (moving: %.6g kg)", model.totalMass(), moving));
@@ -75,7 +75,7 @@ void linkTable(Listing& out, const Model<double>& model) {
 std::string coordinateText(const Model<double>& model, JointIndex j) {
   const JointDescription<double>& jd = model.joint(j);
   if (!isMovable(jd.type)) return "-";
-  if (model.nq() == model.nv() && jointVelocitySize(jd.type) == 1) return format("%d", model.bodyOfJoint(j).value());
+  if (!model.hasMultiDofJoints()) return format("%d", model.bodyOfJoint(j).value());
   return format("%d/%d", model.configurationIndexOfJoint(j), model.bodyOfJoint(j).value());
 }
 
@@ -89,9 +89,8 @@ void jointTable(Listing& out, const Model<double>& model) {
     axis_width = std::max(axis_width, axisText(model, j).size());
   }
   out.line(format("joints (%d, model order; q = position in q, qd, tau and every joint array", model.jointCount()) +
-           std::string(model.nq() == model.nv() && model.movableJointCount() == model.nv()
-                           ? ")"
-                           : "; q/v = where the joint's entries start in q and in qd, qdd, tau)"));
+           std::string(model.hasMultiDofJoints() ? "; q/v = where the joint's entries start in q and in qd, qdd, tau)"
+                                                 : ")"));
   out.line("  " + pad("q", q_width + 2) + pad("joint", joint_width + 2) + pad("type", 12) +
            pad("parent -> child", relation_width + 2) + pad("axis", axis_width + 2) +
            format("%11s %11s %11s %11s", "lower", "upper", "velocity", "effort"));

@@ -86,7 +86,8 @@ class Resolver {
     if (static_cast<int>(values->size()) != n)
       failInput(task_.source, field,
                 "expected " + count(n, "number") + ", got " + std::to_string(values->size()) + " (" +
-                    (model_.nq() == n ? std::string("one per movable joint of ") : std::string("one per velocity coordinate of ")) +
+                    (model_.hasMultiDofJoints() ? std::string("one per velocity coordinate of ")
+                                                : std::string("one per movable joint of ")) +
                     description_ + ")");
     return Eigen::Map<const VectorX<double>>(values->data(), n);
   }
@@ -98,21 +99,22 @@ class Resolver {
     if (static_cast<int>(values->size()) != n)
       failInput(task_.source, "q",
                 "expected " + count(n, "number") + ", got " + std::to_string(values->size()) + " (" +
-                    (n == model_.nv() ? std::string("one per movable joint of ")
-                                      : std::string("one per configuration coordinate of ")) +
+                    (model_.hasMultiDofJoints() ? std::string("one per configuration coordinate of ")
+                                                : std::string("one per movable joint of ")) +
                     description_ + ")");
     const VectorX<double> q = Eigen::Map<const VectorX<double>>(values->data(), n);
-    for (JointIndex j(0); j < model_.jointCount(); ++j) {
-      const JointType type = model_.joint(j).type;
-      if (!hasQuaternion(type)) continue;
-      const int k = model_.configurationIndexOfJoint(j) + quaternionOffset(type);
-      const double norm = q.segment<4>(k).norm();
-      if (!(std::abs(norm - 1.0) <= kQuaternionNormTolerance))
-        failInput(task_.source, "q",
-                  "entries " + std::to_string(k) + " to " + std::to_string(k + 3) + " (the quaternion qw, qx, qy, qz of joint '" +
-                      model_.joint(j).name + "') have norm " + format("%.9g", norm) +
-                      ": a unit quaternion is needed (within 1e-6; nothing is normalised beyond that)");
+    const Status s = checkConfiguration(model_, q);  // the numbers are finite: the task reader checked
+    if (s.error == vereshchagin::InputError::NonUnitQuaternion) {
+      const int k = s.row;
+      std::string joint;
+      for (BodyIndex b(0); b < model_.dof(); ++b)
+        if (model_.quaternionIndexOfBody(b) == k) joint = model_.joint(model_.jointOfBody(b)).name;
+      failInput(task_.source, "q",
+                "entries " + std::to_string(k) + " to " + std::to_string(k + 3) + " (the quaternion qw, qx, qy, qz of joint '" +
+                    joint + "') have norm " + format("%.9g", q.segment<4>(k).norm()) +
+                    ": a unit quaternion is needed (within 1e-6; nothing is normalised beyond that)");
     }
+    if (!s.ok()) failInput(task_.source, "q", describe(s));
     return q;
   }
 

@@ -70,14 +70,12 @@ DoubleArray vectorArg(py::handle obj, const char* field, Eigen::Index n, const c
 
 /// What q's and qd's lengths are, for vectorArg's messages (the words depend on whether nq = nv).
 inline const char* configurationWhat(const Model<double>& m) {
-  return m.nq() == m.nv() && m.movableJointCount() == m.nv()
-             ? "one per movable joint of the model"
-             : "one per configuration coordinate of the model: Model.configuration_names";
+  return m.hasMultiDofJoints() ? "one per configuration coordinate of the model: Model.configuration_names"
+                               : "one per movable joint of the model";
 }
 inline const char* velocityWhat(const Model<double>& m) {
-  return m.nq() == m.nv() && m.movableJointCount() == m.nv()
-             ? "one per movable joint of the model"
-             : "one per velocity coordinate of the model: Model.joint_names";
+  return m.hasMultiDofJoints() ? "one per velocity coordinate of the model: Model.joint_names"
+                               : "one per movable joint of the model";
 }
 inline Eigen::Map<const VectorX<double>> mapVector(const DoubleArray& a) {
   return Eigen::Map<const VectorX<double>>(a.data(), a.size());

@@ -140,10 +140,7 @@ class FloatingOracleTest : public ::testing::TestWithParam<PolicyKind> {
     const double tol = test::conditionedTolerance(o.condition);
     const test::Errors e = test::checkAgainstOracle(model, p, o, out, tol);
     const std::string key = "floating " + test::policyName(GetParam()) + "/" + category;
-    test::recordError(key + ": qdd", e.qdd, o.condition);
-    test::recordError(key + ": nu", e.nu, o.condition);
-    test::recordError(key + ": tau_constraint", e.tau_constraint, o.condition);
-    test::recordError(key + ": unmet", e.unmet, o.condition);
+    test::recordErrors(key, e, o.condition, false);
     EXPECT_TRUE(out.qdd.allFinite() && out.nu.allFinite() && out.tau_constraint.allFinite());
     return out;
   }
@@ -196,13 +193,7 @@ TEST_P(FloatingOracleTest, RandomFeasibleTasksMatchOracle) {
         EXPECT_MATRIX_NEAR(out.unmet, VectorXd::Zero(out.unmet.size()), tol);
         EXPECT_MATRIX_NEAR(test::rowResiduals(model, p, out.qdd), VectorXd::Zero(out.unmet.size()), tol);
         const std::string key = "floating " + test::policyName(GetParam()) + "/feasible";
-        test::recordError(key + ": qdd", e.qdd, o.condition);
-        test::recordError(key + ": nu", e.nu, o.condition);
-        test::recordError(key + ": tau_constraint", e.tau_constraint, o.condition);
-        test::recordError(key + ": link accelerations", e.accelerations, o.condition);
-        test::recordError(key + ": unmet", e.unmet, o.condition);
-        test::recordError(key + ": L", e.coupling, o.condition);
-        test::recordError(key + ": identities (RNEA, wrenches)", std::max(e.rnea, e.wrenches), o.condition);
+        test::recordErrors(key, e, o.condition, true);
         ++solved;
       }
     }

@@ -89,13 +89,7 @@ void runRandomTasks(PolicyKind policy, const std::vector<test::RobotCase>& robot
         EXPECT_MATRIX_NEAR(out.unmet, Eigen::VectorXd::Zero(out.unmet.size()), tol);
         EXPECT_MATRIX_NEAR(test::rowResiduals(model, p, out.qdd), Eigen::VectorXd::Zero(out.unmet.size()), tol);
         const std::string key = test::policyName(policy) + "/" + category;
-        test::recordError(key + ": qdd", e.qdd, o.condition);
-        test::recordError(key + ": nu", e.nu, o.condition);
-        test::recordError(key + ": tau_constraint", e.tau_constraint, o.condition);
-        test::recordError(key + ": link accelerations", e.accelerations, o.condition);
-        test::recordError(key + ": unmet", e.unmet, o.condition);
-        test::recordError(key + ": L", e.coupling, o.condition);
-        test::recordError(key + ": identities (RNEA, wrenches)", std::max(e.rnea, e.wrenches), o.condition);
+        test::recordErrors(key, e, o.condition, true);
         ++solved;
       }
     }

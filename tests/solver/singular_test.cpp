@@ -36,10 +36,7 @@ class SingularTest : public ::testing::TestWithParam<PolicyKind> {
     const double tol = test::conditionedTolerance(o.condition, base_tol);
     const test::Errors e = test::checkAgainstOracle(model, p, o, out, tol);
     const std::string key = test::policyName(GetParam()) + "/" + category;
-    test::recordError(key + ": qdd", e.qdd, o.condition);
-    test::recordError(key + ": nu", e.nu, o.condition);
-    test::recordError(key + ": tau_constraint", e.tau_constraint, o.condition);
-    test::recordError(key + ": unmet", e.unmet, o.condition);
+    test::recordErrors(key, e, o.condition, false);
     EXPECT_TRUE(out.qdd.allFinite() && out.nu.allFinite() && out.tau_constraint.allFinite());
     return out;
   }

@@ -492,4 +492,15 @@ int referenceRank(const Eigen::MatrixXd& jc) {
   return rank;
 }
 
+void recordErrors(const std::string& key, const Errors& e, double condition, bool all) {
+  recordError(key + ": qdd", e.qdd, condition);
+  recordError(key + ": nu", e.nu, condition);
+  recordError(key + ": tau_constraint", e.tau_constraint, condition);
+  if (all) recordError(key + ": link accelerations", e.accelerations, condition);
+  recordError(key + ": unmet", e.unmet, condition);
+  if (!all) return;
+  recordError(key + ": L", e.coupling, condition);
+  recordError(key + ": identities (RNEA, wrenches)", std::max(e.rnea, e.wrenches), condition);
+}
+
 }  // namespace vereshchagin::test

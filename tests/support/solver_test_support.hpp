@@ -150,6 +150,10 @@ struct Errors {
   double worst() const;
 };
 
+/// recordError for one solve's errors under "<key>: qdd", "<key>: nu", ...: q̈, ν, τ_c and unmet, and
+/// with `all` also the link accelerations, L and the identities (RNEA, wrenches).
+void recordErrors(const std::string& key, const Errors& e, double condition, bool all);
+
 
 /// HybridDynamics<double, Policy> behind virtual functions (see the file comment). Every member
 /// forwards to the solver or its policy; compute() allocates nothing and never throws.

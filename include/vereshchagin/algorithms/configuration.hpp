@@ -184,11 +184,8 @@ VectorX<Scalar> difference(const Model<Scalar>& model, const ConstVectorRef<Scal
 template <typename Scalar>
 VectorX<Scalar> neutralConfiguration(const Model<Scalar>& model) {
   VectorX<Scalar> q = VectorX<Scalar>::Zero(model.nq());
-  for (BodyIndex i(0); i < model.dof(); ++i) {
-    const BodyPlacement rule = model.bodyPlacement(i);
-    if (rule == BodyPlacement::FreeFlyer || rule == BodyPlacement::Spherical)
-      q[model.configurationIndexOfBody(i) + (rule == BodyPlacement::FreeFlyer ? 3 : 0)] = Scalar(1);
-  }
+  for (BodyIndex i(0); i < model.dof(); ++i)
+    if (model.quaternionIndexOfBody(i) >= 0) q[model.quaternionIndexOfBody(i)] = Scalar(1);
   return q;
 }
 

@@ -106,15 +106,26 @@ Status checkConfigurationVector(const Model<Scalar>& model, const ConstVectorRef
   const Status s = checkJointVector(q, model.nq(), InputError::ConfigurationSize, InputError::NonFiniteConfiguration);
   if (!s.ok() || model.nq() == model.dof()) return s;
   for (BodyIndex i(0); i < model.dof(); ++i) {
-    const BodyPlacement rule = model.bodyPlacement(i);
-    if (rule != BodyPlacement::FreeFlyer && rule != BodyPlacement::Spherical) continue;
-    const int k = model.configurationIndexOfBody(i) + (rule == BodyPlacement::FreeFlyer ? 3 : 0);
+    const int k = model.quaternionIndexOfBody(i);
+    if (k < 0) continue;
     const Scalar norm = sqrt(q[k] * q[k] + q[k + 1] * q[k + 1] + q[k + 2] * q[k + 2] + q[k + 3] * q[k + 3]);
     if (!(abs(norm - Scalar(1)) <= Scalar(kQuaternionNormTolerance)))
       return Status::failure(InputError::NonUnitQuaternion, -1, k);
   }
   return s;
 }
+
+}  // namespace detail
+
+/// Whether q is a configuration of the model (nq finite entries, quaternions of unit norm within
+/// kQuaternionNormTolerance): the check every algorithm makes first, for callers that validate q on
+/// its own (before a real-time loop, or to word their own message). Allocates nothing.
+template <typename Scalar>
+Status checkConfiguration(const Model<Scalar>& model, const ConstVectorRef<Scalar>& q) {
+  return detail::checkConfigurationVector(model, q);
+}
+
+namespace detail {
 
 /// The workspace and q (every algorithm's first checks).
 template <typename Scalar>

@@ -57,6 +57,15 @@ class Model {
   /// Where the body's coordinates start in q (for a one-DoF body its q entry; for the first body of a
   /// free-flyer or spherical joint the joint's whole q; −1 for the later bodies of such a joint).
   int configurationIndexOfBody(BodyIndex body) const { return body_q_index_[body]; }
+  /// Where the quaternion (qw, qx, qy, qz) of a free-flyer or spherical joint starts in q, for the
+  /// joint's first body; −1 for every other body.
+  int quaternionIndexOfBody(BodyIndex body) const {
+    switch (body_placement_[body]) {
+      case BodyPlacement::FreeFlyer: return body_q_index_[body] + quaternionOffset(JointType::Floating);
+      case BodyPlacement::Spherical: return body_q_index_[body] + quaternionOffset(JointType::Spherical);
+      default: return -1;
+    }
+  }
   /// The one non-zero entry of S (jointKindSubspaceIndex of the kind), −1 for a general axis.
   int motionSubspaceEntry(BodyIndex body) const { return subspace_entry_[body]; }
   /// The unit axis of that joint, in the body frame.
@@ -86,6 +95,9 @@ class Model {
   }
   /// Number of movable joints (a multi-DoF joint counts once): the length of rank_by_joint.
   int movableJointCount() const { return movable_joint_count_; }
+  /// True when some joint has more than one DoF (then q, q̇ and τ are not one entry per joint, and q
+  /// has quaternions when nq() > nv()).
+  bool hasMultiDofJoints() const { return movable_joint_count_ != dof(); }
   /// Names of the movable joints in model order (a multi-DoF joint once).
   std::vector<std::string> movableJointNames() const {
     std::vector<std::string> names;

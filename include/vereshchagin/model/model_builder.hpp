@@ -315,9 +315,10 @@ Model<Scalar> ModelBuilder<Scalar>::fill(const Topology& t, const std::vector<in
 template <typename Scalar>
 void ModelBuilder<Scalar>::addBodiesOfJoint(Model<Scalar>& m, const JointDescription<Scalar>& jd, JointIndex joint,
                                             LinkIndex link, BodyIndex parent_body, const Transform<Scalar>& placement) {
+  const BodyIndex first(m.dof());
   auto add = [&](JointType one_dof_type, const Vector3<Scalar>& axis, BodyPlacement rule, int q_index) {
     const BodyIndex body(m.dof());
-    m.parent_.push_back(body == m.joint_body_.back() ? parent_body : BodyIndex(body.value() - 1));
+    m.parent_.push_back(body == first ? parent_body : BodyIndex(body.value() - 1));
     m.body_joint_.push_back(joint);
     m.body_link_.push_back(link);
     m.joint_type_.push_back(jd.type);
@@ -327,7 +328,7 @@ void ModelBuilder<Scalar>::addBodiesOfJoint(Model<Scalar>& m, const JointDescrip
     m.subspace_entry_.push_back(jointKindSubspaceIndex(m.joint_kind_.back()));
     m.joint_axis_.push_back(axis);
     m.motion_subspace_.push_back(jointMotionSubspace(one_dof_type, axis));
-    m.tree_placement_.push_back(body == m.joint_body_.back() ? placement : Transform<Scalar>());
+    m.tree_placement_.push_back(body == first ? placement : Transform<Scalar>());
     m.body_inertia_.push_back(RigidBodyInertia<Scalar>());
     m.rotor_inertia_.push_back(jd.rotor_inertia);
   };
