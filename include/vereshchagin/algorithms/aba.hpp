@@ -3,6 +3,16 @@
 // The hybrid-dynamics solver runs the same three steps (detail::initArticulatedBody,
 // articulatedInwardStep, articulatedOutwardStep) with its constraint terms added; with no constraints
 // it is exactly these sweeps.
+//
+// The articulated-body quantities of body i live in its root-aligned frame: the root's axes, origin at
+// body i's origin. A joint's rotation is then already applied (each body's inertia, S and c are
+// rotated once), and the parent's frame differs by a translation only: the inward step moves I^a to
+// the parent with the translation part of the congruence, without the rotations of the 6×6 transform
+// a body-coordinate sweep needs at every joint (RBDA §7.3 leaves the frames free). Frames at the
+// bodies' own origins keep ABA's accuracy: root coordinates would carry the moment arms to the root
+// origin in every inertia and lose up to three digits on light distal links (a long-double reference
+// on the KUKA LWR: 1e-13 relative against 1e-16). Poses and velocities stay in body coordinates, and
+// ws.a is turned back into them at the end.
 
 #include "vereshchagin/algorithms/rnea.hpp"
 
@@ -10,58 +20,76 @@ namespace vereshchagin {
 
 namespace detail {
 
-/// ABA's first outward step for body i (needs the velocities): I^A_i = I_i, p^A_i = v_i ×* I_i v_i − f_ext_i.
+/// The origin of body i's frame in the parent's root-aligned frame (they differ by this translation).
+template <typename Scalar>
+Vector3<Scalar> alignedOffset(const Model<Scalar>& model, const Workspace<Scalar>& ws, BodyIndex i) {
+  const BodyIndex p = model.parent(i);
+  return p == kRootBody ? ws.x_base[i].translation() : Vector3<Scalar>(ws.x_base[i].translation() - ws.x_base[p].translation());
+}
+
+/// S_i in body i's root-aligned frame: R S. For a coordinate-axis kind S = ±e_k, so that is ± column k
+/// of R in the linear or the angular half.
+template <typename Scalar>
+Motion<Scalar> alignedSubspace(const Model<Scalar>& model, const Matrix3<Scalar>& r, BodyIndex i) {
+  const int entry = model.motionSubspaceEntry(i);
+  if (entry < 0) {
+    const Motion<Scalar>& s = model.motionSubspace(i);
+    return Motion<Scalar>(r * s.linear(), r * s.angular());
+  }
+  const Vector3<Scalar> column = r.col(entry % 3) * model.bodyJointAxis(i)[entry % 3];
+  return entry < 3 ? Motion<Scalar>(column, Vector3<Scalar>::Zero()) : Motion<Scalar>(Vector3<Scalar>::Zero(), column);
+}
+
+/// ABA's first step for body i (needs poses and velocities), in its root-aligned frame: S_i, c_i,
+/// I^A_i = I_i and p^A_i = v_i ×* I_i v_i − f_ext_i, rotated by R_0i.
 template <typename Scalar>
 void initArticulatedBody(const Model<Scalar>& model, Workspace<Scalar>& ws, BodyIndex i) {
-  ws.inertia_articulated[i].matrix() = model.bodyInertiaMatrix(i);
-  ws.bias_articulated[i] = crossDual(ws.v[i], model.bodyInertia(i) * ws.v[i]) - ws.f_ext[i];
+  const Matrix3<Scalar>& r = ws.x_base[i].rotation();
+  const RigidBodyInertia<Scalar>& inertia = model.bodyInertia(i);
+  ws.subspace_aligned[i] = alignedSubspace(model, r, i);
+  ws.c_aligned[i] = Motion<Scalar>(r * ws.c[i].linear(), r * ws.c[i].angular());
+  inertia.rotatedMatrix(r, ws.inertia_articulated[i].matrix());
+  const Force<Scalar> bias = crossDual(ws.v[i], inertia * ws.v[i]) - ws.f_ext[i];
+  ws.bias_articulated[i] = Force<Scalar>(r * bias.linear(), r * bias.angular());
 }
 
 /// ABA's inward step at joint i: U_i = I^A_i S_i, D_i = S_iᵀ U_i + rotor inertia, u_i = τ_i − S_iᵀ p^A_i,
-/// then the parent receives X*(I^A_i − U Uᵀ/D) X⁻¹ and X*(p^A_i + I^a c_i + U u_i/D).
-/// S is ±e_k (a coordinate-axis kind: U is one column of I^A, D one entry) or one general axis in the
-/// linear or the angular half (U is three columns of I^A times the axis).
+/// then the parent receives I^a = I^A_i − U Uᵀ/D and p^A_i + I^a c_i + U u_i/D, moved by the offset
+/// of the two frames.
 template <typename Scalar>
 void articulatedInwardStep(const Model<Scalar>& model, Workspace<Scalar>& ws, BodyIndex i, const Scalar& tau_i) {
   const Matrix6<Scalar>& inertia = ws.inertia_articulated[i].matrix();
-  const Vector3<Scalar>& axis = model.bodyJointAxis(i);
-  const Force<Scalar>& bias = ws.bias_articulated[i];
-  const int entry = model.motionSubspaceEntry(i);
-  Vector6<Scalar> u_vec;
-  if (entry >= 0) {
-    const Scalar& sign = axis[entry % 3];
-    u_vec = inertia.col(entry) * sign;
-    ws.d[i] = inertia(entry, entry) + model.rotorInertia(i);
-    ws.u[i] = tau_i - sign * (entry < 3 ? bias.linear()[entry] : bias.angular()[entry - 3]);
-  } else {
-    const bool prismatic = isPrismaticKind(model.bodyJointKind(i));
-    if (prismatic)
-      u_vec.noalias() = inertia.template leftCols<3>() * axis;
-    else
-      u_vec.noalias() = inertia.template rightCols<3>() * axis;
-    ws.d[i] = axis.dot(prismatic ? u_vec.template head<3>() : u_vec.template tail<3>()) + model.rotorInertia(i);
-    ws.u[i] = tau_i - axis.dot(prismatic ? bias.linear() : bias.angular());
-  }
+  const Vector6<Scalar> s = ws.subspace_aligned[i].toVector();
+  const Vector6<Scalar> bias = ws.bias_articulated[i].toVector();
+  const Vector6<Scalar> u_vec = inertia * s;
+  ws.d[i] = s.dot(u_vec) + model.rotorInertia(i);
+  ws.u[i] = tau_i - s.dot(bias);
   ws.u_force[i] = Force<Scalar>::fromVector(u_vec);
   const BodyIndex p = model.parent(i);
   if (p == kRootBody) return;
   const Vector6<Scalar> u_over_d = u_vec * (Scalar(1) / ws.d[i]);  // one division, not six
+  const Vector6<Scalar> c = ws.c_aligned[i].toVector();
   const ArticulatedBodyInertia<Scalar> ia(Matrix6<Scalar>(inertia - u_over_d * u_vec.transpose()));
-  const Force<Scalar> pa = bias + ia * ws.c[i] + Force<Scalar>::fromVector(Vector6<Scalar>(u_over_d * ws.u[i]));
-  ws.inertia_articulated[p] += ia.transformed(ws.x_parent[i]);
-  ws.bias_articulated[p] += ws.x_parent[i] * pa;
+  const Force<Scalar> pa = Force<Scalar>::fromVector(Vector6<Scalar>(bias + ia.matrix() * c + u_over_d * ws.u[i]));
+  const Vector3<Scalar> offset = alignedOffset(model, ws, i);
+  ws.inertia_articulated[p] += ia.translated(offset);
+  ws.bias_articulated[p] += Force<Scalar>(pa.linear(), pa.angular() + offset.cross(pa.linear()));
 }
 
-/// ABA's last outward step at joint i, with `a_base` = −g the fictitious base acceleration:
-/// a'_i = X a_λ + c_i, q̈_i = (u_i − U_iᵀ a'_i − extra) / D_i, ws.a[i] = a'_i + S_i q̈_i (gravity
-/// included until removeGravity). `extra` is the solver's constraint term w_iᵀ ν (0 for ABA).
+/// ABA's last outward step at joint i, with `a_base` = −g the fictitious base acceleration (root
+/// coordinates): a'_i = a_λ moved to body i's origin + c_i, q̈_i = (u_i − U_iᵀ a'_i − extra) / D_i,
+/// ws.a_aligned[i] = a'_i + S_i q̈_i (gravity included until finishAccelerations). `extra` is the
+/// solver's constraint term w_iᵀ ν (0 for ABA).
 template <typename Scalar>
 Scalar articulatedOutwardStep(const Model<Scalar>& model, Workspace<Scalar>& ws, BodyIndex i,
                               const Motion<Scalar>& a_base, const Scalar& extra) {
   const BodyIndex p = model.parent(i);
-  const Motion<Scalar> a_in = ws.x_parent[i].applyInverse(p == kRootBody ? a_base : ws.a[p]) + ws.c[i];
+  const Motion<Scalar>& a_parent = p == kRootBody ? a_base : ws.a_aligned[p];
+  const Vector3<Scalar> offset = alignedOffset(model, ws, i);
+  const Motion<Scalar> a_in(a_parent.linear() - offset.cross(a_parent.angular()) + ws.c_aligned[i].linear(),
+                            a_parent.angular() + ws.c_aligned[i].angular());
   const Scalar qdd = (ws.u[i] - dot(a_in, ws.u_force[i]) - extra) / ws.d[i];
-  ws.a[i] = a_in + model.motionSubspace(i) * qdd;
+  ws.a_aligned[i] = a_in + ws.subspace_aligned[i] * qdd;
   return qdd;
 }
 
@@ -80,10 +108,15 @@ Status checkArticulatedInertias(const Model<Scalar>& model, const Workspace<Scal
   return Status::success();
 }
 
-/// Turns the accelerations of articulatedOutwardStep into true ones (as forwardKinematics writes them).
+/// Turns the accelerations of articulatedOutwardStep into true ones in body coordinates (as
+/// forwardKinematics writes them): the base's −g is the same motion vector at every origin.
 template <typename Scalar>
-void removeGravity(const Model<Scalar>& model, Workspace<Scalar>& ws, const Vector3<Scalar>& gravity) {
-  for (BodyIndex i(0); i < model.dof(); ++i) ws.a[i] -= baseAccelerationInBody(ws, i, gravity);
+void finishAccelerations(const Model<Scalar>& model, Workspace<Scalar>& ws, const Motion<Scalar>& a_base) {
+  for (BodyIndex i(0); i < model.dof(); ++i) {
+    const Matrix3<Scalar>& r = ws.x_base[i].rotation();
+    const Motion<Scalar> a = ws.a_aligned[i] - a_base;
+    ws.a[i] = Motion<Scalar>(r.transpose() * a.linear(), r.transpose() * a.angular());
+  }
 }
 
 }  // namespace detail
@@ -107,7 +140,7 @@ Status aba(const Model<Scalar>& model, Workspace<Scalar>& ws, const ConstVectorR
   if (!s.ok()) return s;
   const Motion<Scalar> a_base(-gravity, Vector3<Scalar>::Zero());
   for (BodyIndex i(0); i < model.dof(); ++i) qdd[i] = detail::articulatedOutwardStep(model, ws, i, a_base, Scalar(0));
-  detail::removeGravity(model, ws, gravity);
+  detail::finishAccelerations(model, ws, a_base);
   if (!qdd.allFinite()) return Status::failure(InputError::NonFiniteResult);
   return s;
 }

@@ -3,7 +3,9 @@
 // a model, then reused by every call without allocating. One workspace per thread. A workspace
 // remembers the topology fingerprint of the model it was sized for; every algorithm checks it.
 //
-// All body quantities are in body coordinates (the frame of the body's own link, Model::linkOfBody).
+// Body quantities are in body coordinates (the frame of the body's own link, Model::linkOfBody),
+// except the articulated-body quantities of ABA and the solver, which are in each body's root-aligned
+// frame (the root's axes at the body's origin; see algorithms/aba.hpp).
 
 #include <cmath>
 #include <cstdint>
@@ -42,8 +44,8 @@ struct Workspace {
   explicit Workspace(const Model<Scalar>& model)
       : dof(model.dof()), link_count(model.linkCount()), model_fingerprint(model.fingerprint()),
         x_parent(dof), x_base(dof), v(dof), a(dof), c(dof), f(dof), f_ext(dof),
-        inertia_composite(dof), inertia_articulated(dof), bias_articulated(dof), u_force(dof),
-        d(VectorX<Scalar>::Zero(dof)), u(VectorX<Scalar>::Zero(dof)) {}
+        inertia_composite(dof), subspace_aligned(dof), c_aligned(dof), a_aligned(dof), inertia_articulated(dof),
+        bias_articulated(dof), u_force(dof), d(VectorX<Scalar>::Zero(dof)), u(VectorX<Scalar>::Zero(dof)) {}
 
   /// True when the workspace was sized for a model of this topology.
   bool fits(const Model<Scalar>& model) const {
@@ -65,9 +67,13 @@ struct Workspace {
   std::vector<Force<Scalar>> f;                                ///< RNEA: body force transmitted by the joint
   std::vector<Force<Scalar>> f_ext;                            ///< external wrenches, body coordinates
   std::vector<RigidBodyInertia<Scalar>> inertia_composite;     ///< CRBA: composite inertia of the subtree
-  std::vector<ArticulatedBodyInertia<Scalar>> inertia_articulated;  ///< ABA: I^A
-  std::vector<Force<Scalar>> bias_articulated;                 ///< ABA: p^A
-  std::vector<Force<Scalar>> u_force;                          ///< ABA: U = I^A S
+  // ABA and the solver, body i's root-aligned frame:
+  std::vector<Motion<Scalar>> subspace_aligned;                ///< S_i
+  std::vector<Motion<Scalar>> c_aligned;                       ///< c_i
+  std::vector<Motion<Scalar>> a_aligned;                       ///< a_i with the base at −g (gravity included)
+  std::vector<ArticulatedBodyInertia<Scalar>> inertia_articulated;  ///< I^A
+  std::vector<Force<Scalar>> bias_articulated;                 ///< p^A
+  std::vector<Force<Scalar>> u_force;                          ///< U = I^A S
   VectorX<Scalar> d;                                           ///< ABA: D = Sᵀ I^A S + rotor inertia
   VectorX<Scalar> u;                                           ///< ABA: u = τ − Sᵀ p^A
 };

@@ -5,13 +5,15 @@
 // wrenches and every link's acceleration. How the m×m coupling matrix L is factored is the compile-time
 // Policy (Svd, LdltRankOne, Rrqr, or your own: policy/policy_contract.hpp). See docs/solver.md.
 //
-// Sweeps (body coordinates; a_0 = −g is the fictitious base acceleration that realises gravity):
+// Sweeps (the articulated quantities in root-aligned frames at each body, as in algorithms/aba.hpp,
+// the constraint columns in root coordinates; a_0 = −g is the fictitious base acceleration that
+// realises gravity):
 //   outward  X_i(q), v_i, c_i = v_i × S_i q̇_i, I^A_i = I_i, p^A_i = v_i ×* I_i v_i − f_ext_i
 //   inward   D_i = d_i + S_iᵀ I^A_i S_i, u_i = τ_i − S_iᵀ p^A_i, w_i = A_iᵀ S_i, L += w_i w_iᵀ / D_i,
 //            A^a_i = A_i − I^A_i S_i w_iᵀ / D_i (unit constraint forces seen through joint i),
-//            parent gets X*(I^A_i − U Uᵀ/D), X*(p^A_i + I^a c_i + U u_i/D), A^a_i and the
-//            acceleration energy e_i + A^aᵀ c_i + w_i u_i / D_i (the constraint columns A are kept
-//            in root coordinates, so they pass from child to parent untransformed)
+//            parent gets I^A_i − U Uᵀ/D and p^A_i + I^a c_i + U u_i/D (moved by a translation), A^a_i
+//            and the acceleration energy e_i + A^aᵀ c_i + w_i u_i / D_i (root coordinates: these
+//            pass from child to parent untransformed)
 //   base     L ν = A_0ᵀ a_0 + e_0 − b'   (b' = b plus the gravity and classical corrections)
 //   outward  q̈_i = (u_i − U_iᵀ a'_i − w_iᵀ ν) / D_i with a'_i = X a_λ + c_i, a_i = a'_i + S_i q̈_i.
 // The articulated-body parts are ABA's own steps (algorithms/aba.hpp). Constraint columns are ordered
@@ -279,7 +281,7 @@ void HybridDynamics<Scalar, Policy>::layoutColumns(const AccelerationConstraints
   }
 }
 
-// Constraint columns in body coordinates, and b' = b + gravity and classical corrections.
+// Constraint columns in root coordinates, and b' = b + gravity and classical corrections.
 template <typename Scalar, typename Policy>
 void HybridDynamics<Scalar, Policy>::loadConstraints(const AccelerationConstraints<Scalar>& constraints,
                                                      const Vector3<Scalar>& gravity) {
@@ -292,17 +294,17 @@ void HybridDynamics<Scalar, Policy>::loadConstraints(const AccelerationConstrain
     const Transform<Scalar> x = frameInBody(model_, ws_, set.link, set.frame);
     const Motion<Scalar> v = body == kRootBody ? Motion<Scalar>() : x.applyInverse(ws_.v[body]);
     const Vector3<Scalar> classical = v.angular().cross(v.linear());
-    // The base acceleration −g in the body: cancels the gravity the inward sweep puts into e.
-    const Motion<Scalar> a_base = body == kRootBody ? Motion<Scalar>(-gravity, Vector3<Scalar>::Zero())
-                                                    : detail::baseAccelerationInBody(ws_, body, gravity);
+    // The set's frame in root coordinates, where the columns live: one transform per row.
+    const Transform<Scalar> x_root = body == kRootBody ? x : ws_.x_base[body] * x;
     for (int row = 0; row < set.directions.cols(); ++row, ++c) {
       directions_.col(column_user_[c]) = set.directions.col(row);
       const Force<Scalar> a_f = Force<Scalar>::fromVector(set.directions.col(row));
-      const Force<Scalar> a_body = x * a_f;
-      Scalar b = set.acceleration_energy[row] + dot(a_base, a_body);
+      const Force<Scalar> a_root = x_root * a_f;
+      // The base acceleration −g (root coordinates): cancels the gravity the inward sweep puts into e.
+      Scalar b = set.acceleration_energy[row] - gravity.dot(a_root.linear());
       if (set.kind == AccelerationKind::Classical) b -= a_f.linear().dot(classical);
       // Rigid with the base (body −1): Aᵀ a = 0 always; L has a zero row, and r = −b is what is left.
-      columns_root_.col(c) = (body == kRootBody ? a_body : ws_.x_base[body] * a_body).toVector();
+      columns_root_.col(c) = a_root.toVector();
       b_spatial_[c] = b;
     }
   }
@@ -317,15 +319,21 @@ void HybridDynamics<Scalar, Policy>::inwardStep(BodyIndex i, const ConstVectorRe
   w_.col(i).setZero();
   const int cb = col_begin_[i], cc = col_end_[i] - col_begin_[i];
   if (cc == 0) return;
-  // S_i, U_i / D_i and c_i in root coordinates (three transforms per joint), so that the columns need
-  // none: w_i = A_iᵀ S_i, A^a_i = A_i − (U_i / D_i) w_iᵀ (what the parent sees, already in its
-  // coordinates) and e += A^aᵀ c_i + w_i u_i / D_i are a product, a rank-one update and a product.
-  const Transform<Scalar>& x = ws_.x_base[i];
+  // S_i, U_i / D_i and c_i moved from the body's root-aligned frame (algorithms/aba.hpp) to the root's
+  // origin, where the columns are (a translation: one cross product each), so that the columns need
+  // no transform: w_i = A_iᵀ S_i, A^a_i = A_i − (U_i / D_i) w_iᵀ (what the parent sees, already in
+  // its coordinates) and e += A^aᵀ c_i + w_i u_i / D_i are a product, a rank-one update and a product.
+  const Vector3<Scalar>& origin = ws_.x_base[i].translation();
   const Scalar d_inv = Scalar(1) / ws_.d[i];
-  subspace_root_[i] = x * model_.motionSubspace(i);
+  const Motion<Scalar>& s_aligned = ws_.subspace_aligned[i];
+  const Motion<Scalar>& c_aligned = ws_.c_aligned[i];
+  const Force<Scalar>& u_aligned = ws_.u_force[i];
+  subspace_root_[i] = Motion<Scalar>(s_aligned.linear() + origin.cross(s_aligned.angular()), s_aligned.angular());
   const Vector6<Scalar> s_root = subspace_root_[i].toVector();
-  const Vector6<Scalar> u_over_d = (x * ws_.u_force[i]).toVector() * d_inv;
-  const Vector6<Scalar> c_root = (x * ws_.c[i]).toVector();
+  const Vector6<Scalar> u_over_d =
+      Force<Scalar>(u_aligned.linear(), u_aligned.angular() + origin.cross(u_aligned.linear())).toVector() * d_inv;
+  const Vector6<Scalar> c_root =
+      Motion<Scalar>(c_aligned.linear() + origin.cross(c_aligned.angular()), c_aligned.angular()).toVector();
   const Scalar u_scaled = ws_.u[i] * d_inv;
   // A pairing at the level of its own rounding (|w| ≤ 32 ε |S| |A_c|) is zero: in root coordinates a
   // direction orthogonal to the joint axis gives 1e-17 where body coordinates gave an exact 0, and
@@ -335,14 +343,16 @@ void HybridDynamics<Scalar, Policy>::inwardStep(BodyIndex i, const ConstVectorRe
   const Scalar noise_squared = s_root.squaredNorm() * (noise * noise);
   // Column by column with fixed-size 6-vectors: a few packets each, where a dynamic-size product of
   // these small blocks costs more in dispatch than in arithmetic.
+  // e_c += cᵀ(A_c − (U/D) w_c) + w_c u/D, with cᵀ(U/D) taken out of the loop.
+  const Scalar energy_factor = u_scaled - c_root.dot(u_over_d);
   for (int c = cb; c < cb + cc; ++c) {
     auto column = unit_forces_.col(c);
     Scalar w_c = s_root.dot(column);
     if (w_c * w_c <= noise_squared * column.squaredNorm()) zeroValue(w_c);
-    column -= u_over_d * w_c;
-    const Scalar e = c_root.dot(column) + w_c * u_scaled;
+    const Scalar e = c_root.dot(column) + w_c * energy_factor;
     matchDerivativeSize(energy_[c], e);  // AutoDiff: the zeros set by loadConstraints take e's size
     energy_[c] += e;
+    column -= u_over_d * w_c;
     w_(c, i) = w_c;
   }
   policy_.rankUpdate(w_.col(i).segment(cb, cc), d_inv, cb);
@@ -367,7 +377,7 @@ void HybridDynamics<Scalar, Policy>::outwardSweep(const Vector3<Scalar>& gravity
     const Scalar constraint_term = cc > 0 ? Scalar(w_.col(i).segment(cb, cc).dot(nu_internal_.segment(cb, cc))) : Scalar(0);
     qdd_[i] = detail::articulatedOutwardStep(model_, ws_, i, a_base, constraint_term);
   }
-  detail::removeGravity(model_, ws_, gravity);
+  detail::finishAccelerations(model_, ws_, a_base);
 }
 
 // The wrenches −A ν on the bodies, accumulated inward in root coordinates and projected on S.

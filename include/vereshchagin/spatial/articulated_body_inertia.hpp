@@ -39,24 +39,51 @@ class ArticulatedBodyInertia {
   /// I_A = [M', K; Kᵀ, J' + PH' − H'ᵀP − PM'P] with K = H' − M'P.
   /// The bottom-right block is written as J' + Z + Zᵀ with Z = P (H' − ½ M'P), because PM'P is
   /// symmetric and (PH')ᵀ = −H'ᵀP: two skew products instead of four, and symmetry by construction.
-  /// This is the hottest operation of ABA and the solver (once per joint per call).
   ArticulatedBodyInertia transformed(const Transform<Scalar>& x_ab) const {
     // Plain loops over 3×3 arrays (callgrind: ~680 instructions per call at -O3, against ~870 for
     // the dense block products this replaced and ~710 for the same formulas as Eigen expressions).
     const Matrix3<Scalar>& r = x_ab.rotation();
-    const Vector3<Scalar>& p = x_ab.translation();
     Scalar m[3][3], h[3][3], j[3][3];
     rotateBlock(r, 0, 0, m, true);
     rotateBlock(r, 0, 3, h, false);
     rotateBlock(r, 3, 3, j, true);
-    // T = M'P column by column: column k of P is p × e_k.
+    ArticulatedBodyInertia out;
+    translate(m, h, j, x_ab.translation(), out.matrix_);
+    return out;
+  }
+
+  /// `transformed` for frames with the same axes (x_ab = (1, p): B's origin at p in A), only the
+  /// translation part of the congruence: what ABA's inward step needs, its frames having the root's
+  /// axes (algorithms/aba.hpp). The hottest operation of ABA and the solver (once per joint per call).
+  ArticulatedBodyInertia translated(const Vector3<Scalar>& p) const {
+    Scalar m[3][3], h[3][3], j[3][3];
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) {
+        m[a][b] = matrix_(a, b);
+        h[a][b] = matrix_(a, 3 + b);
+        j[a][b] = matrix_(3 + a, 3 + b);
+      }
+    ArticulatedBodyInertia out;
+    translate(m, h, j, p, out.matrix_);
+    return out;
+  }
+
+  template <typename NewScalar>
+  ArticulatedBodyInertia<NewScalar> cast() const {
+    return ArticulatedBodyInertia<NewScalar>(matrix_.template cast<NewScalar>());
+  }
+
+ private:
+  // The blocks [M H; Hᵀ J], already in A's axes, moved to A's origin (x_ab's translation p).
+  static void translate(const Scalar (&m)[3][3], const Scalar (&h)[3][3], const Scalar (&j)[3][3],
+                        const Vector3<Scalar>& p, Matrix6<Scalar>& out) {
+    // T = M P column by column: column k of P is p × e_k.
     Scalar t[3][3];
     for (int a = 0; a < 3; ++a) {
       t[a][0] = m[a][1] * p[2] - m[a][2] * p[1];
       t[a][1] = m[a][2] * p[0] - m[a][0] * p[2];
       t[a][2] = m[a][0] * p[1] - m[a][1] * p[0];
     }
-    Matrix6<Scalar> out;
     Scalar z[3][3];
     for (int b = 0; b < 3; ++b) {
       Scalar w[3];
@@ -71,15 +98,8 @@ class ArticulatedBodyInertia {
     }
     for (int a = 0; a < 3; ++a)
       for (int b = a; b < 3; ++b) out(3 + a, 3 + b) = out(3 + b, 3 + a) = j[a][b] + z[a][b] + z[b][a];
-    return ArticulatedBodyInertia(out);
   }
 
-  template <typename NewScalar>
-  ArticulatedBodyInertia<NewScalar> cast() const {
-    return ArticulatedBodyInertia<NewScalar>(matrix_.template cast<NewScalar>());
-  }
-
- private:
   // out = R B Rᵀ for the 3×3 block B of the matrix at (row, col); only the upper triangle (mirrored)
   // when B is symmetric.
   void rotateBlock(const Matrix3<Scalar>& r, int row, int col, Scalar (&out)[3][3], bool symmetric) const {

@@ -60,6 +60,36 @@ class RigidBodyInertia {
                             x_ab.rotation() * inertia_com_ * x_ab.rotation().transpose());
   }
 
+  /// transformed(Transform::fromRotation(r)).matrix() in one pass, written into `out` (ABA forms one
+  /// per body per call): c' = R c, and the rotational block R I_c Rᵀ + m(|c'|² 1 − c'c'ᵀ) from its
+  /// upper triangle.
+  void rotatedMatrix(const Matrix3<Scalar>& r, Matrix6<Scalar>& out) const {
+    const Vector3<Scalar> c = r * com_;
+    const Vector3<Scalar> h = mass_ * c;
+    Scalar ri[3][3];  // R I_c
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b)
+        ri[a][b] = r(a, 0) * inertia_com_(0, b) + r(a, 1) * inertia_com_(1, b) + r(a, 2) * inertia_com_(2, b);
+    const Scalar hc = h.dot(c);
+    for (int a = 0; a < 3; ++a)
+      for (int b = a; b < 3; ++b) {
+        Scalar j = ri[a][0] * r(b, 0) + ri[a][1] * r(b, 1) + ri[a][2] * r(b, 2) - h[a] * c[b];
+        if (a == b) j += hc;
+        out(3 + a, 3 + b) = out(3 + b, 3 + a) = j;
+      }
+    // [m 1, −[h]×; [h]×, ·] with h = m c'.
+    out.template topLeftCorner<3, 3>().setZero();
+    out(0, 0) = out(1, 1) = out(2, 2) = mass_;
+    out(0, 3) = out(3, 0) = Scalar(0);
+    out(1, 4) = out(4, 1) = Scalar(0);
+    out(2, 5) = out(5, 2) = Scalar(0);
+    out(0, 4) = out(4, 0) = h[2];
+    out(0, 5) = out(5, 0) = -h[1];
+    out(1, 3) = out(3, 1) = -h[2];
+    out(1, 5) = out(5, 1) = h[0];
+    out(2, 3) = out(3, 2) = h[1];
+    out(2, 4) = out(4, 2) = -h[0];
+  }
   /// The 6×6 spatial inertia [m 1, −m[c]×; m[c]×, I_c − m[c]×[c]×] in [linear; angular] order.
   Matrix6<Scalar> matrix() const {
     Matrix6<Scalar> i;
