@@ -2,7 +2,7 @@
 # KDL is installed, the independent KDL cross-check of FK, RNEA, the mass matrix and ABA on the same
 # files. Every test suite name starts with "urdf_" so that `ctest -R urdf` selects exactly these.
 
-set(io_sources urdf_loader_test.cpp)
+set(io_sources urdf_loader_test.cpp urdf_long_double_test.cpp)
 set(io_definitions "")
 
 # kdl_parser's package config is catkin-generated and find_package()s ROS's urdf, which pulls in
