@@ -115,11 +115,16 @@ class LdltRankOne : public CouplingPolicyBase<LdltRankOne<ScalarT, MaxRowsT>, Sc
   const Matrix& unitLower() const { return lower_; }
 
  private:
+  // ν = F⁻ᵀ D⁻¹ F⁻¹ r by plain loops: for the few rows of a task, Eigen's general triangular solver
+  // spends more in set-up than in arithmetic.
   void solveFullRank(const Vector& r, Vector& nu) {
+    const int m = this->m_;
     nu = r;
-    lower_.template triangularView<Eigen::UnitLower>().solveInPlace(nu);
-    nu.array() /= pivots_.array();
-    lower_.template triangularView<Eigen::UnitLower>().transpose().solveInPlace(nu);
+    for (int j = 0; j < m; ++j)
+      for (int i = j + 1; i < m; ++i) nu[i] -= lower_(i, j) * nu[j];
+    for (int j = 0; j < m; ++j) nu[j] /= pivots_[j];
+    for (int j = m - 1; j >= 0; --j)
+      for (int i = j + 1; i < m; ++i) nu[j] -= lower_(i, j) * nu[i];
   }
   void reconstruct(Matrix& l) const {
     scaled_lower_ = lower_ * pivots_.asDiagonal();
