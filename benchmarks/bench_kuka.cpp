@@ -56,6 +56,12 @@ int main(int argc, char** argv) {
       if (m > 0) registerHybrid<Svd<double>>(robot.name, &robot, task, suffix, reps, true);
       registerHybrid<LdltRankOne<double>>(robot.name, &robot, task, suffix, reps);
       registerHybrid<Rrqr<double>>(robot.name, &robot, task, suffix, reps);
+      if (m == 6) {
+        registerHybrid<Svd<double, 6>>(robot.name, &robot, task, suffix, reps);
+        registerHybrid<Svd<double, 6>>(robot.name, &robot, task, suffix, reps, true);
+        registerHybrid<LdltRankOne<double, 6>>(robot.name, &robot, task, suffix, reps);
+        registerHybrid<Rrqr<double, 6>>(robot.name, &robot, task, suffix, reps);
+      }
 #ifdef VERESHCHAGIN_BENCH_HAVE_KDL
       if (kdl->valid) registerKdlHybrid(robot.name, &robot, kdl, task, suffix, reps);
 #endif

@@ -32,6 +32,19 @@ template <>
 struct PolicyName<Rrqr<double>> {
   static constexpr const char* value = "Rrqr";
 };
+// At most six rows, fixed at compile time (the solver's tip-task fast path; rows named "<policy>6").
+template <>
+struct PolicyName<Svd<double, 6>> {
+  static constexpr const char* value = "Svd6";
+};
+template <>
+struct PolicyName<LdltRankOne<double, 6>> {
+  static constexpr const char* value = "LdltRankOne6";
+};
+template <>
+struct PolicyName<Rrqr<double, 6>> {
+  static constexpr const char* value = "Rrqr6";
+};
 
 /// rank < 0: not reported (KDL does not say what it dropped).
 inline void setCounters(benchmark::State& st, int n, int m, int rank) {
@@ -71,7 +84,7 @@ template <typename Policy>
 void hybridRow(benchmark::State& st, const Robot* robot, const AccelerationConstraints<double>* task, bool warm) {
   const int m = rowCount(*task);
   HybridDynamics<double, Policy> solver(robot->model, m);
-  constexpr bool kSvd = std::is_same<Policy, Svd<double>>::value;
+  constexpr bool kSvd = std::is_same<Policy, Svd<double>>::value || std::is_same<Policy, Svd<double, 6>>::value;
   if constexpr (kSvd) solver.policy().setWarmStart(warm);
   const Eigen::Vector3d g = gravity();
   const auto solve = [&](const State& s) { return solver.compute(s.q, s.qd, s.tau, g, robot->no_wrenches, *task); };

@@ -46,10 +46,15 @@ __attribute__((noinline)) double abaMany(const Model<double>& model, Workspace<d
 }
 
 template <typename Policy>
+constexpr bool isSvd() {
+  return std::is_same<Policy, Svd<double>>::value || std::is_same<Policy, Svd<double, 6>>::value;
+}
+
+template <typename Policy>
 int run(const Model<double>& model, const std::vector<State>& states, int m, long calls, bool warm = false) {
   const AccelerationConstraints<double> task = tipConstraints(model, m);
   HybridDynamics<double, Policy> solver(model, m);
-  if constexpr (std::is_same<Policy, Svd<double>>::value) solver.policy().setWarmStart(warm);
+  if constexpr (isSvd<Policy>()) solver.policy().setWarmStart(warm);
   const LinkWrenches<double> none;
   for (const State& s : states) {
     const Status status = solver.compute(s.q, s.qd, s.tau, gravity(), none, task);
@@ -61,7 +66,7 @@ int run(const Model<double>& model, const std::vector<State>& states, int m, lon
   solveMany(solver, states, task, none, 100);  // warm-up (collected too: 100 calls, negligible)
   const double sum = solveMany(solver, states, task, none, calls);
   std::printf("%ld calls, m = %d, rank %d, checksum %.6g", calls, m, m > 0 ? solver.policy().rank() : 0, sum);
-  if constexpr (std::is_same<Policy, Svd<double>>::value) {
+  if constexpr (isSvd<Policy>()) {
     if (m > 0) {  // Jacobi sweeps per call over one pass of the pool, in order (outside the collected region)
       long sweeps = 0;
       for (const State& s : states) {
@@ -79,7 +84,7 @@ int run(const Model<double>& model, const std::vector<State>& states, int m, lon
 
 int main(int argc, char** argv) {
   if (argc != 5) {
-    std::fprintf(stderr, "usage: %s <svd|svdwarm|ldlt|rrqr|aba> <m: 0..6> <regular|stretched|trajectory> <calls>\n",
+    std::fprintf(stderr, "usage: %s <svd|svdwarm|ldlt|rrqr|svd6|svdwarm6|ldlt6|rrqr6|aba> <m: 0..6> <regular|stretched|trajectory> <calls>\n",
                  argv[0]);
     return 2;
   }
@@ -94,6 +99,11 @@ int main(int argc, char** argv) {
   if (policy == "svdwarm") return run<Svd<double>>(model, states, m, calls, true);
   if (policy == "ldlt") return run<LdltRankOne<double>>(model, states, m, calls);
   if (policy == "rrqr") return run<Rrqr<double>>(model, states, m, calls);
+  // At most six rows fixed at compile time (HybridDynamics<double, Policy<double, 6>>).
+  if (policy == "svd6") return run<Svd<double, 6>>(model, states, m, calls);
+  if (policy == "svdwarm6") return run<Svd<double, 6>>(model, states, m, calls, true);
+  if (policy == "ldlt6") return run<LdltRankOne<double, 6>>(model, states, m, calls);
+  if (policy == "rrqr6") return run<Rrqr<double, 6>>(model, states, m, calls);
   if (policy == "aba") {
     Workspace<double> ws(model);
     Eigen::VectorXd qdd(7);

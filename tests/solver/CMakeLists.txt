@@ -11,7 +11,8 @@ vereshchagin_add_test_executable(solver_tests KDL SOURCES
   no_allocation_test.cpp
   autodiff_test.cpp
   kdl_crosscheck_test.cpp
-  floating_base_oracle_test.cpp)
+  floating_base_oracle_test.cpp
+  fixed_rows_test.cpp)
 
 # The soak program (soak.cpp): 10,000 random solves under ctest; run it by hand with 10⁶.
 add_executable(vereshchagin_soak soak.cpp)

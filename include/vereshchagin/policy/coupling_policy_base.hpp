@@ -191,7 +191,9 @@ void detail::CouplingCore<Scalar, MaxRows>::resizeBase(int m) {
   // Sizes the LDLT's storage by factoring the identity once: LDLT(m) would leave its stored norm
   // uninitialised, and copying that into ldlt_ reads an indeterminate value.
   ldlt_.compute(Matrix::Identity(m, m));
-  scaled_svd_ = Eigen::JacobiSVD<Matrix>(m, m, Eigen::ComputeFullV);
+  // Sized by decomposing the identity once, like ldlt_ (assigning a JacobiSVD(m, m, options) copies
+  // members it leaves uninitialised: gcc warns for fixed maximum sizes).
+  scaled_svd_.compute(Matrix::Identity(m, m), Eigen::ComputeFullV);
   rhs_.setZero(m);
   col_.setZero(m);
   work_.setZero(m);

@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 #include "vereshchagin/algorithms/aba.hpp"
@@ -113,6 +114,8 @@ class HybridDynamics {
   void layoutColumns(const AccelerationConstraints<Scalar>& constraints);
   void loadConstraints(const AccelerationConstraints<Scalar>& constraints, const Vector3<Scalar>& gravity);
   void inwardStep(BodyIndex i, const ConstVectorRef<Scalar>& tau);
+  void updateAllColumns(BodyIndex i, const Vector6<Scalar>& s_root, const Vector6<Scalar>& u_over_d,
+                        const Vector6<Scalar>& c_root, const Scalar& noise_squared, const Scalar& energy_factor);
   void solveAtBase(const Vector3<Scalar>& gravity);
   void outwardSweep(const Vector3<Scalar>& gravity);
   void constraintTorques();
@@ -136,7 +139,9 @@ class HybridDynamics {
   Matrix6X<Scalar> directions_;                 // as given, user order
   std::vector<BodyIndex> column_body_;
   std::vector<int> column_user_, set_of_column_, set_order_, set_offset_;
-  int set_count_ = 0;
+  int set_count_ = -1;                          // sets of the last layout (−1: none yet)
+  std::vector<LinkIndex> layout_link_;          // link and row count of each set of the last layout
+  std::vector<int> layout_rows_;
   ConstraintVector rhs_, b_spatial_, nu_internal_, nu_, unmet_;
   VectorX<Scalar> qdd_, tau_constraint_;
   std::vector<Force<Scalar>> body_constraint_force_;
@@ -177,6 +182,8 @@ HybridDynamics<Scalar, Policy>::HybridDynamics(const Model<Scalar>& model, int c
   // At most m sets (each has a row): sized once, so that copies of the solver allocate nothing either.
   set_order_.assign(m_, 0);
   set_offset_.assign(m_ + 1, 0);
+  layout_link_.assign(m_, LinkIndex(0));
+  layout_rows_.assign(m_, 0);
   rhs_.setZero(m_);
   b_spatial_.setZero(m_);
   nu_internal_.setZero(m_);
@@ -254,7 +261,16 @@ Status HybridDynamics<Scalar, Policy>::validate(const ConstVectorRef<Scalar>& q,
 template <typename Scalar, typename Policy>
 void HybridDynamics<Scalar, Policy>::layoutColumns(const AccelerationConstraints<Scalar>& constraints) {
   const int sets = static_cast<int>(constraints.size());
+  // A controller sends the same sets every call: then the layout of the last call still holds.
+  bool same = sets == set_count_;
+  for (int k = 0; same && k < sets; ++k)
+    same = constraints[k].link == layout_link_[k] && constraints[k].directions.cols() == layout_rows_[k];
+  if (same) return;
   set_count_ = sets;
+  for (int k = 0; k < sets; ++k) {
+    layout_link_[k] = constraints[k].link;
+    layout_rows_[k] = static_cast<int>(constraints[k].directions.cols());
+  }
   int offset = 0;
   for (int k = 0; k < sets; ++k) {
     set_order_[k] = k;
@@ -341,10 +357,19 @@ void HybridDynamics<Scalar, Policy>::inwardStep(BodyIndex i, const ConstVectorRe
   using Literal = typename Eigen::NumTraits<Scalar>::Literal;  // a plain number also for AutoDiff
   const Literal noise = Literal(32) * std::numeric_limits<Literal>::epsilon();
   const Scalar noise_squared = s_root.squaredNorm() * (noise * noise);
-  // Column by column with fixed-size 6-vectors: a few packets each, where a dynamic-size product of
-  // these small blocks costs more in dispatch than in arithmetic.
   // e_c += cᵀ(A_c − (U/D) w_c) + w_c u/D, with cᵀ(U/D) taken out of the loop.
   const Scalar energy_factor = u_scaled - c_root.dot(u_over_d);
+  if constexpr (Policy::MaxRows != Eigen::Dynamic && std::is_arithmetic<Scalar>::value) {
+    // A compile-time row count, and the joint sees all of it (a tip task): the whole 6 × m block as
+    // fixed-size products, which Eigen unrolls and vectorises.
+    if (cc == Policy::MaxRows) {
+      updateAllColumns(i, s_root, u_over_d, c_root, noise_squared, energy_factor);
+      policy_.rankUpdate(w_.col(i).head(cc), d_inv, 0);
+      return;
+    }
+  }
+  // Column by column with fixed-size 6-vectors: a few packets each, where a dynamic-size product of
+  // these small blocks costs more in dispatch than in arithmetic.
   for (int c = cb; c < cb + cc; ++c) {
     auto column = unit_forces_.col(c);
     Scalar w_c = s_root.dot(column);
@@ -356,6 +381,23 @@ void HybridDynamics<Scalar, Policy>::inwardStep(BodyIndex i, const ConstVectorRe
     w_(c, i) = w_c;
   }
   policy_.rankUpdate(w_.col(i).segment(cb, cc), d_inv, cb);
+}
+
+// inwardStep's column loop for a joint that sees all Policy::MaxRows columns, as fixed-size products
+// (the same formulas, column by column: w, the noise test, e and A^a).
+template <typename Scalar, typename Policy>
+void HybridDynamics<Scalar, Policy>::updateAllColumns(BodyIndex i, const Vector6<Scalar>& s_root,
+                                                      const Vector6<Scalar>& u_over_d, const Vector6<Scalar>& c_root,
+                                                      const Scalar& noise_squared, const Scalar& energy_factor) {
+  constexpr int kRows = Policy::MaxRows == Eigen::Dynamic ? 1 : Policy::MaxRows;
+  Eigen::Map<Eigen::Matrix<Scalar, 6, kRows>> block(unit_forces_.data());
+  Eigen::Matrix<Scalar, kRows, 1> w = block.transpose() * s_root;
+  const Eigen::Matrix<Scalar, 1, kRows> norms = block.colwise().squaredNorm();
+  for (int c = 0; c < kRows; ++c)
+    if (w[c] * w[c] <= noise_squared * norms[c]) w[c] = Scalar(0);
+  energy_.template head<kRows>() += block.transpose() * c_root + w * energy_factor;
+  block.noalias() -= u_over_d * w.transpose();
+  w_.col(i).template head<kRows>() = w;
 }
 
 // L ν = A_0ᵀ a_0 + e_0 − b'.
