@@ -411,6 +411,18 @@ def tables(rows, context):
                         label, m, fmt_time(c.ns if c else None), fmt_time(w.ns if w else None), fmt_time(k.ns if k else None),
                         fmt_ratio(k, c), fmt_ratio(k, w), fmt_ratio(c, w), sweeps, c.rank if c else "—"))
             out("")
+        if get(rows, "HD", "LdltRankOne6", "kuka_regular", None, 6):
+            out("### At most six rows fixed at compile time (`Policy<double, 6>`, m = 6; median CPU time per call)\n")
+            out("| pool | Svd6 | SvdWarm6 | LdltRankOne6 | Rrqr6 | KDL | KDL/Svd6 | KDL/SvdWarm6 | KDL/LdltRankOne6 | KDL/Rrqr6 | dynamic/fixed: Svd, SvdWarm, LdltRankOne, Rrqr |")
+            out("|---|---|---|---|---|---|---|---|---|---|---|")
+            for robot, label in KUKA_POOLS:
+                fixed = [get(rows, "HD", p, robot, None, 6) for p in ("Svd6", "Svd6Warm", "LdltRankOne6", "Rrqr6")]
+                dynamic = [get(rows, "HD", p, robot, None, 6) for p in ("Svd", "SvdWarm", "LdltRankOne", "Rrqr")]
+                k = get(rows, "KDL_HD", None, robot, None, 6)
+                out("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+                    label, *[fmt_time(x.ns if x else None) for x in fixed], fmt_time(k.ns if k else None),
+                    *[fmt_ratio(k, x) for x in fixed], ", ".join(fmt_ratio(d, f) for d, f in zip(dynamic, fixed))))
+            out("")
         out("| classical, regular poses | ours | KDL | KDL/ours |")
         out("|---|---|---|---|")
         for label, ours, theirs in (("FK (poses of all bodies)", "FK", None), ("RNEA / ChainIdSolver_RNE", "RNEA", "KDL_ID_RNE"),
@@ -542,7 +554,8 @@ def builds_table(specs):
         label, path = spec.split("=", 1)
         builds.append((label, load([path])[0]))
     picks = [("HD", p, robot, m) for robot in ("kuka_regular", "kuka_trajectory") for m in (0, 6)
-             for p in ("Svd", "SvdWarm", "LdltRankOne", "Rrqr") if not (m == 0 and p != "LdltRankOne")]
+             for p in ("Svd", "SvdWarm", "LdltRankOne", "Rrqr", "Svd6", "Svd6Warm", "LdltRankOne6", "Rrqr6")
+             if not (m == 0 and p != "LdltRankOne")]
     picks += [("KDL_HD", None, robot, m) for robot in ("kuka_regular", "kuka_trajectory") for m in (0, 6)]
     picks += [(f, None, "kuka_regular", 0) for f in ("ABA", "RNEA", "KDL_FD_RNE", "KDL_ID_RNE")]
     ref = builds[0][0]
