@@ -59,11 +59,20 @@ void initArticulatedBody(const Model<Scalar>& model, Workspace<Scalar>& ws, Body
 template <typename Scalar>
 void articulatedInwardStep(const Model<Scalar>& model, Workspace<Scalar>& ws, BodyIndex i, const Scalar& tau_i) {
   const Matrix6<Scalar>& inertia = ws.inertia_articulated[i].matrix();
-  const Vector6<Scalar> s = ws.subspace_aligned[i].toVector();
+  const Motion<Scalar>& s = ws.subspace_aligned[i];
   const Vector6<Scalar> bias = ws.bias_articulated[i].toVector();
-  const Vector6<Scalar> u_vec = inertia * s;
-  ws.d[i] = s.dot(u_vec) + model.rotorInertia(i);
-  ws.u[i] = tau_i - s.dot(bias);
+  // A one-DoF joint's S lies in one half (linear for a prismatic body, angular for a revolute one), so
+  // U = I^A S is three columns of I^A times it, and D and u are 3-vector products.
+  Vector6<Scalar> u_vec;
+  if (isPrismaticKind(model.bodyJointKind(i))) {
+    u_vec.noalias() = inertia.template leftCols<3>() * s.linear();
+    ws.d[i] = s.linear().dot(u_vec.template head<3>()) + model.rotorInertia(i);
+    ws.u[i] = tau_i - s.linear().dot(bias.template head<3>());
+  } else {
+    u_vec.noalias() = inertia.template rightCols<3>() * s.angular();
+    ws.d[i] = s.angular().dot(u_vec.template tail<3>()) + model.rotorInertia(i);
+    ws.u[i] = tau_i - s.angular().dot(bias.template tail<3>());
+  }
   ws.u_force[i] = Force<Scalar>::fromVector(u_vec);
   const BodyIndex p = model.parent(i);
   if (p == kRootBody) return;
@@ -91,12 +100,6 @@ Scalar articulatedOutwardStep(const Model<Scalar>& model, Workspace<Scalar>& ws,
   const Scalar qdd = (ws.u[i] - dot(a_in, ws.u_force[i]) - extra) / ws.d[i];
   ws.a_aligned[i] = a_in + ws.subspace_aligned[i] * qdd;
   return qdd;
-}
-
-/// The base acceleration a_0 = −g seen in body i: purely linear, R_0iᵀ (−g).
-template <typename Scalar>
-Motion<Scalar> baseAccelerationInBody(const Workspace<Scalar>& ws, BodyIndex i, const Vector3<Scalar>& gravity) {
-  return Motion<Scalar>(-(ws.x_base[i].rotation().transpose() * gravity), Vector3<Scalar>::Zero());
 }
 
 /// After the inward sweep: every articulated inertia D is positive (the mass matrix is positive

@@ -76,8 +76,7 @@ class Model {
   const Transform<Scalar>& treePlacement(BodyIndex body) const { return tree_placement_[body]; }
   /// Composite inertia of the body (all links merged into it), in the body frame.
   const RigidBodyInertia<Scalar>& bodyInertia(BodyIndex body) const { return body_inertia_[body]; }
-  /// The same inertia as its 6×6 matrix, formed once when the model is built (the articulated
-  /// sweeps start from it on every call).
+  /// The same inertia as its 6×6 matrix in the body frame, formed once when the model is built.
   const Matrix6<Scalar>& bodyInertiaMatrix(BodyIndex body) const { return body_inertia_matrix_[body]; }
   /// Rotor (armature) inertia of the body's joint.
   Scalar rotorInertia(BodyIndex body) const { return rotor_inertia_[body]; }
