@@ -97,7 +97,7 @@ void fillWithSentinel(Workspace<double>& ws) {
   const Eigen::Vector3d s = Eigen::Vector3d::Constant(kSentinel);
   for (auto* poses : {&ws.x_parent, &ws.x_base})
     for (auto& x : *poses) x = Transform<double>(Eigen::Matrix3d::Constant(kSentinel), s);
-  for (auto* motions : {&ws.v, &ws.a, &ws.c})
+  for (auto* motions : {&ws.v, &ws.a, &ws.c, &ws.subspace_aligned, &ws.c_aligned, &ws.a_aligned})
     for (auto& m : *motions) m = Motion<double>(s, s);
   for (auto* forces : {&ws.f, &ws.f_ext, &ws.bias_articulated, &ws.u_force})
     for (auto& f : *forces) f = Force<double>(s, s);
@@ -130,6 +130,9 @@ bool isSentinel(const Eigen::MatrixBase<Derived>& m) {
   check("v", all(ws.v, spatial));
   check("a", all(ws.a, spatial));
   check("c", all(ws.c, spatial));
+  check("subspace_aligned", all(ws.subspace_aligned, spatial));
+  check("c_aligned", all(ws.c_aligned, spatial));
+  check("a_aligned", all(ws.a_aligned, spatial));
   check("f", all(ws.f, spatial));
   check("f_ext", all(ws.f_ext, spatial));
   check("bias_articulated", all(ws.bias_articulated, spatial));
