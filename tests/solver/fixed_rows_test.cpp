@@ -1,8 +1,7 @@
 // Policies with a compile-time maximum of rows (Svd<double, 6>, LdltRankOne<double, 6>, Rrqr<double, 6>):
-// storage on the stack, and when a joint sees all six columns (a tip task) the solver's inward step
-// takes its fixed-size 6 × 6 block path (HybridDynamics::updateAllColumns) instead of the column loop.
-// Both paths are checked against the dense KKT oracle and against the same policy with dynamic sizes,
-// and compute() allocates nothing on either.
+// storage on the stack for the policy and the solver's constraint block. Checked against the dense
+// KKT oracle and against the same policy with dynamic sizes, at the maximum and below it, and
+// compute() allocates nothing.
 
 #include <algorithm>
 #include <string>
@@ -71,7 +70,7 @@ void expectFixedMatchesOracleAndDynamic(const Model<double>& model, const test::
   EXPECT_TRUE(test::isOk(again));
 }
 
-// Six rows at the tip of the KUKA LWR: every joint sees all six columns (the block path).
+// Six rows at the tip of the KUKA LWR: every joint sees all six columns.
 TYPED_TEST(FixedRowsTest, SixTipRowsOnTheKukaMatchTheOracle) {
   const Model<double> model = test::kukaLwrFromUrdfOrBuilt();
   const LinkIndex tip = model.linkIndex("link_7");
@@ -85,7 +84,7 @@ TYPED_TEST(FixedRowsTest, SixTipRowsOnTheKukaMatchTheOracle) {
 }
 
 // Three rows at the tip and two or three on link_4, along random directions: the joints below link_4
-// see all the columns, the others only the tip's (the column loop), and there are fewer rows than the
+// see all the columns, the others only the tip's, and there are fewer rows than the
 // maximum in half the cases.
 TYPED_TEST(FixedRowsTest, TwoSetsAndFewerRowsThanTheMaximum) {
   const Model<double> model = test::kukaLwrFromUrdfOrBuilt();
@@ -111,7 +110,7 @@ TYPED_TEST(FixedRowsTest, TwoSetsAndFewerRowsThanTheMaximum) {
   EXPECT_GE(solved, 20) << "too few feasible draws: the test would check little";
 }
 
-// Random chains with a full six-row set at the tip (block path on joints of every kind).
+// Random chains with a full six-row set at the tip (joints of every kind).
 TYPED_TEST(FixedRowsTest, SixTipRowsOnRandomChains) {
   int solved = 0;
   for (const auto& robot : test::randomChains()) {

@@ -76,8 +76,8 @@ class Model {
   const Transform<Scalar>& treePlacement(BodyIndex body) const { return tree_placement_[body]; }
   /// Composite inertia of the body (all links merged into it), in the body frame.
   const RigidBodyInertia<Scalar>& bodyInertia(BodyIndex body) const { return body_inertia_[body]; }
-  /// The same inertia as its 6×6 matrix in the body frame, formed once when the model is built.
-  const Matrix6<Scalar>& bodyInertiaMatrix(BodyIndex body) const { return body_inertia_matrix_[body]; }
+  /// The same inertia as its 6×6 matrix in the body frame.
+  Matrix6<Scalar> bodyInertiaMatrix(BodyIndex body) const { return body_inertia_[body].matrix(); }
   /// Rotor (armature) inertia of the body's joint.
   Scalar rotorInertia(BodyIndex body) const { return rotor_inertia_[body]; }
   /// Names of the velocity coordinates in body order (the order of q̇, q̈ and τ): a one-DoF joint's
@@ -230,7 +230,6 @@ class Model {
   std::vector<Motion<Scalar>> motion_subspace_;
   std::vector<Transform<Scalar>> tree_placement_;
   std::vector<RigidBodyInertia<Scalar>> body_inertia_;
-  std::vector<Matrix6<Scalar>> body_inertia_matrix_;
   std::vector<Scalar> rotor_inertia_;
   std::uint64_t fingerprint_ = 0;
 };

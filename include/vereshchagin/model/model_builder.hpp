@@ -291,7 +291,6 @@ Model<Scalar> ModelBuilder<Scalar>::fill(const Topology& t, const std::vector<in
     const BodyIndex b = m.link_body_[nl];
     if (b != kRootBody) m.body_inertia_[b] += m.links_[nl].inertia.transformed(m.link_placement_[nl]);
   }
-  for (const auto& inertia : m.body_inertia_) m.body_inertia_matrix_.push_back(inertia.matrix());
   // Subtrees: in pre-order the links below l are [l, end(l)).
   m.link_subtree_end_.resize(n_links);
   for (int nl = 0; nl < n_links; ++nl) m.link_subtree_end_[nl] = LinkIndex(nl + 1);

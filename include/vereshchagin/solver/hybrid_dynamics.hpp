@@ -114,8 +114,6 @@ class HybridDynamics {
   void layoutColumns(const AccelerationConstraints<Scalar>& constraints);
   void loadConstraints(const AccelerationConstraints<Scalar>& constraints, const Vector3<Scalar>& gravity);
   void inwardStep(BodyIndex i, const ConstVectorRef<Scalar>& tau);
-  void updateAllColumns(BodyIndex i, const Vector6<Scalar>& s_root, const Vector6<Scalar>& u_over_d,
-                        const Vector6<Scalar>& c_root, const Scalar& noise_squared, const Scalar& energy_factor);
   void solveAtBase(const Vector3<Scalar>& gravity);
   void outwardSweep(const Vector3<Scalar>& gravity);
   void constraintTorques();
@@ -359,15 +357,6 @@ void HybridDynamics<Scalar, Policy>::inwardStep(BodyIndex i, const ConstVectorRe
   const Scalar noise_squared = s_root.squaredNorm() * (noise * noise);
   // e_c += cᵀ(A_c − (U/D) w_c) + w_c u/D, with cᵀ(U/D) taken out of the loop.
   const Scalar energy_factor = u_scaled - c_root.dot(u_over_d);
-  if constexpr (Policy::MaxRows != Eigen::Dynamic && std::is_arithmetic<Scalar>::value) {
-    // A compile-time row count, and the joint sees all of it (a tip task): the whole 6 × m block as
-    // fixed-size products, which Eigen unrolls and vectorises.
-    if (cc == Policy::MaxRows) {
-      updateAllColumns(i, s_root, u_over_d, c_root, noise_squared, energy_factor);
-      policy_.rankUpdate(w_.col(i).head(cc), d_inv, 0);
-      return;
-    }
-  }
   // Column by column with fixed-size 6-vectors: a few packets each, where a dynamic-size product of
   // these small blocks costs more in dispatch than in arithmetic.
   for (int c = cb; c < cb + cc; ++c) {
@@ -381,23 +370,6 @@ void HybridDynamics<Scalar, Policy>::inwardStep(BodyIndex i, const ConstVectorRe
     w_(c, i) = w_c;
   }
   policy_.rankUpdate(w_.col(i).segment(cb, cc), d_inv, cb);
-}
-
-// inwardStep's column loop for a joint that sees all Policy::MaxRows columns, as fixed-size products
-// (the same formulas, column by column: w, the noise test, e and A^a).
-template <typename Scalar, typename Policy>
-void HybridDynamics<Scalar, Policy>::updateAllColumns(BodyIndex i, const Vector6<Scalar>& s_root,
-                                                      const Vector6<Scalar>& u_over_d, const Vector6<Scalar>& c_root,
-                                                      const Scalar& noise_squared, const Scalar& energy_factor) {
-  constexpr int kRows = Policy::MaxRows == Eigen::Dynamic ? 1 : Policy::MaxRows;
-  Eigen::Map<Eigen::Matrix<Scalar, 6, kRows>> block(unit_forces_.data());
-  Eigen::Matrix<Scalar, kRows, 1> w = block.transpose() * s_root;
-  const Eigen::Matrix<Scalar, 1, kRows> norms = block.colwise().squaredNorm();
-  for (int c = 0; c < kRows; ++c)
-    if (w[c] * w[c] <= noise_squared * norms[c]) w[c] = Scalar(0);
-  energy_.template head<kRows>() += block.transpose() * c_root + w * energy_factor;
-  block.noalias() -= u_over_d * w.transpose();
-  w_.col(i).template head<kRows>() = w;
 }
 
 // L ν = A_0ᵀ a_0 + e_0 − b'.

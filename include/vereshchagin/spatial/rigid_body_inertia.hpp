@@ -60,9 +60,9 @@ class RigidBodyInertia {
                             x_ab.rotation() * inertia_com_ * x_ab.rotation().transpose());
   }
 
-  /// transformed(Transform::fromRotation(r)).matrix() in one pass, written into `out` (ABA forms one
-  /// per body per call): c' = R c, and the rotational block R I_c Rᵀ + m(|c'|² 1 − c'c'ᵀ) from its
-  /// upper triangle.
+  /// The 6×6 matrix of this inertia with its axes turned by r about the frame origin, written into
+  /// `out` (ABA forms one per body per call; r = 1 gives matrix()): c' = R c, and the rotational block
+  /// R I_c Rᵀ + m(|c'|² 1 − c'c'ᵀ) from its upper triangle.
   void rotatedMatrix(const Matrix3<Scalar>& r, Matrix6<Scalar>& out) const {
     const Vector3<Scalar> c = r * com_;
     const Vector3<Scalar> h = mass_ * c;
@@ -93,11 +93,7 @@ class RigidBodyInertia {
   /// The 6×6 spatial inertia [m 1, −m[c]×; m[c]×, I_c − m[c]×[c]×] in [linear; angular] order.
   Matrix6<Scalar> matrix() const {
     Matrix6<Scalar> i;
-    const Matrix3<Scalar> c = skew(com_);
-    i.template topLeftCorner<3, 3>() = mass_ * Matrix3<Scalar>::Identity();
-    i.template topRightCorner<3, 3>() = -mass_ * c;
-    i.template bottomLeftCorner<3, 3>() = mass_ * c;
-    i.template bottomRightCorner<3, 3>() = inertia_com_ - mass_ * c * c;
+    rotatedMatrix(Matrix3<Scalar>::Identity(), i);
     return i;
   }
 
