@@ -81,7 +81,7 @@ void articulatedInwardStep(const Model<Scalar>& model, Workspace<Scalar>& ws, Bo
   const ArticulatedBodyInertia<Scalar> ia(Matrix6<Scalar>(inertia - u_over_d * u_vec.transpose()));
   const Force<Scalar> pa = Force<Scalar>::fromVector(Vector6<Scalar>(bias + ia.matrix() * c + u_over_d * ws.u[i]));
   const Vector3<Scalar> offset = alignedOffset(model, ws, i);
-  ws.inertia_articulated[p] += ia.translated(offset);
+  ws.inertia_articulated[p].addTranslated(ia, offset);
   ws.bias_articulated[p] += Force<Scalar>(pa.linear(), pa.angular() + offset.cross(pa.linear()));
 }
 
@@ -144,7 +144,7 @@ Status aba(const Model<Scalar>& model, Workspace<Scalar>& ws, const ConstVectorR
   const Motion<Scalar> a_base(-gravity, Vector3<Scalar>::Zero());
   for (BodyIndex i(0); i < model.dof(); ++i) qdd[i] = detail::articulatedOutwardStep(model, ws, i, a_base, Scalar(0));
   detail::finishAccelerations(model, ws, a_base);
-  if (!qdd.allFinite()) return Status::failure(InputError::NonFiniteResult);
+  if (!detail::allEntriesFinite(qdd)) return Status::failure(InputError::NonFiniteResult);
   return s;
 }
 

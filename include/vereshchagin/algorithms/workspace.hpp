@@ -86,6 +86,15 @@ bool isFiniteScalar(const T& x) {
   return isfinite(x);
 }
 
+/// Every entry finite: a plain loop, where Eigen's allFinite spends about 13 instructions an entry on the
+/// short dynamic-size vectors of one call (callgrind).
+template <typename V>
+bool allEntriesFinite(const V& v) {
+  for (Eigen::Index k = 0; k < v.size(); ++k)
+    if (!isFiniteScalar(v[k])) return false;
+  return true;
+}
+
 inline Status checkWorkspace(bool fits) { return fits ? Status::success() : Status::failure(InputError::WorkspaceMismatch); }
 
 /// Length `n` and finite entries, or the given errors (row = the first non-finite entry).

@@ -65,7 +65,9 @@ class CouplingCore {
   void addToDiagonal(const TermVector& w, const Scalar& sigma, int begin) {
     noteDerivatives(sigma);
     matchDerivativeSizes(diag_, like_);
-    diag_.segment(begin, w.size()) += sigma * w.cwiseAbs2();
+    // Plain loops in the rank-one updates: for the few rows of a task, a dynamic-size Eigen expression
+    // costs more in set-up than in arithmetic (callgrind).
+    for (Eigen::Index k = 0; k < w.size(); ++k) diag_[begin + k] += sigma * (w[k] * w[k]);
   }
   /// For AutoDiff scalars: remembers a value with the stream's derivative size, so that storage that
   /// started as plain zeros can be given derivatives of that size (matchDerivativeSize) before it is

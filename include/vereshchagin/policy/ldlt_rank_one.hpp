@@ -51,7 +51,6 @@ class LdltRankOne : public CouplingPolicyBase<LdltRankOne<ScalarT, MaxRowsT>, Sc
     using std::abs;
     const int count = static_cast<int>(w.size());
     const int end = begin + count;
-    z_.segment(begin, count) = w;
     // A pivot entry at rounding level of the update is treated as zero when its column holds nothing
     // yet: an empty column absorbs the rest of the update, so a column of noise would take the update
     // away from the columns after it (and report a kept direction as lost). The rounding level of z_j
@@ -62,9 +61,13 @@ class LdltRankOne : public CouplingPolicyBase<LdltRankOne<ScalarT, MaxRowsT>, Sc
     // pivot that small would be lost at any threshold). (Compared squared: no square root.)
     Scalar tiny_factor = Scalar(64 * count) * std::numeric_limits<Scalar>::epsilon();
     matchDerivativeSize(tiny_factor, this->like_);
-    const Scalar w_norm_squared = z_.segment(begin, count).squaredNorm();
-    magnitude_.segment(begin, count) = w.cwiseAbs();
     matchDerivativeSizes(magnitude_, this->like_);
+    Scalar w_norm_squared(0);
+    for (int k = 0; k < count; ++k) {
+      z_[begin + k] = w[k];
+      magnitude_[begin + k] = abs(w[k]);
+      w_norm_squared += w[k] * w[k];
+    }
     Scalar alpha = sigma;
     for (int j = begin; j < end && alpha > Scalar(0); ++j) {
       const Scalar p = z_[j];

@@ -40,8 +40,11 @@ class Rrqr : public CouplingPolicyBase<Rrqr<ScalarT, MaxRowsT>, ScalarT, MaxRows
   /// L += σ w wᵀ on the rows [begin, begin + w.size()).
   void rankUpdate(const TermVector& w, const Scalar& sigma, int begin) {
     this->addToDiagonal(w, sigma, begin);
-    const Eigen::Index count = w.size();
-    this->dense_.block(begin, begin, count, count).noalias() += (sigma * w) * w.transpose();
+    const int count = static_cast<int>(w.size());
+    for (int b = 0; b < count; ++b) {
+      const Scalar sigma_wb = sigma * w[b];
+      for (int a = 0; a < count; ++a) this->dense_(begin + a, begin + b) += w[a] * sigma_wb;
+    }
   }
   /// Pivoted QR of L̃: rank, status and the lost combinations.
   void compute() {

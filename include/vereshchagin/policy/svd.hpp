@@ -56,7 +56,8 @@ class Svd : public CouplingPolicyBase<Svd<ScalarT, MaxRowsT>, ScalarT, MaxRowsT>
     matchDerivativeSizes(factor_, this->like_);  // AutoDiff only (see coupling_policy_base.hpp)
     const int count = static_cast<int>(w.size());
     const int end = begin + count;
-    row_.segment(begin, count) = w * sqrt(sigma);
+    const Scalar root_sigma = sqrt(sigma);
+    for (int k = 0; k < count; ++k) row_[begin + k] = w[k] * root_sigma;
     for (int j = begin; j < end; ++j) {
       const Scalar z = row_[j];
       if (z == Scalar(0)) continue;

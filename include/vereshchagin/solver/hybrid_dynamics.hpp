@@ -224,7 +224,8 @@ Status HybridDynamics<Scalar, Policy>::compute(const ConstVectorRef<Scalar>& q, 
   } else {
     tau_constraint_.setZero();
   }
-  if (!qdd_.allFinite() || !nu_.allFinite() || !tau_constraint_.allFinite() || !unmet_.allFinite())
+  if (!detail::allEntriesFinite(qdd_) || !detail::allEntriesFinite(nu_) || !detail::allEntriesFinite(tau_constraint_) ||
+      !detail::allEntriesFinite(unmet_))
     status_ = Status::failure(InputError::NonFiniteResult);
   return status_;
 }
@@ -329,9 +330,11 @@ template <typename Scalar, typename Policy>
 void HybridDynamics<Scalar, Policy>::inwardStep(BodyIndex i, const ConstVectorRef<Scalar>& tau) {
   detail::articulatedInwardStep(model_, ws_, i, tau[i]);
   if (m_ == 0) return;
-  // Entries outside this joint's columns stay zero, so that the report can sum whole subtree ranges.
-  w_.col(i).setZero();
+  // Entries outside this joint's columns stay zero, so that the report can sum whole subtree ranges
+  // (plain loops, as everywhere on the few rows of a task).
   const int cb = col_begin_[i], cc = col_end_[i] - col_begin_[i];
+  for (int c = 0; c < cb; ++c) w_(c, i) = Scalar(0);
+  for (int c = cb + cc; c < m_; ++c) w_(c, i) = Scalar(0);
   if (cc == 0) return;
   // S_i, U_i / D_i and c_i moved from the body's root-aligned frame (algorithms/aba.hpp) to the root's
   // origin, where the columns are (a translation: one cross product each), so that the columns need

@@ -40,32 +40,59 @@ class ArticulatedBodyInertia {
   /// The bottom-right block is written as J' + Z + Zᵀ with Z = P (H' − ½ M'P), because PM'P is
   /// symmetric and (PH')ᵀ = −H'ᵀP: two skew products instead of four, and symmetry by construction.
   ArticulatedBodyInertia transformed(const Transform<Scalar>& x_ab) const {
-    // Plain loops over 3×3 arrays (callgrind: ~680 instructions per call at -O3, against ~870 for
-    // the dense block products this replaced and ~710 for the same formulas as Eigen expressions).
+    // Plain loops over 3×3 arrays: fewer instructions than dense block products or the same formulas
+    // as Eigen expressions (callgrind).
     const Matrix3<Scalar>& r = x_ab.rotation();
     Scalar m[3][3], h[3][3], j[3][3];
     rotateBlock(r, 0, 0, m, true);
     rotateBlock(r, 0, 3, h, false);
     rotateBlock(r, 3, 3, j, true);
+    ArticulatedBodyInertia rotated;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) {
+        rotated.matrix_(a, b) = m[a][b];
+        rotated.matrix_(a, 3 + b) = rotated.matrix_(3 + b, a) = h[a][b];
+        rotated.matrix_(3 + a, 3 + b) = j[a][b];
+      }
     ArticulatedBodyInertia out;
-    translate(m, h, j, x_ab.translation(), out.matrix_);
+    out.addTranslated(rotated, x_ab.translation());
     return out;
   }
 
-  /// `transformed` for frames with the same axes (x_ab = (1, p): B's origin at p in A), only the
-  /// translation part of the congruence: what ABA's inward step needs, its frames having the root's
-  /// axes (algorithms/aba.hpp). The hottest operation of ABA and the solver (once per joint per call).
-  ArticulatedBodyInertia translated(const Vector3<Scalar>& p) const {
-    Scalar m[3][3], h[3][3], j[3][3];
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) {
-        m[a][b] = matrix_(a, b);
-        h[a][b] = matrix_(a, 3 + b);
-        j[a][b] = matrix_(3 + a, 3 + b);
+  /// Adds `child` moved by the translation p (frames with the same axes, B's origin at p in A): ABA's
+  /// inward step hands I^a of a joint to its parent this way, its frames having the root's axes
+  /// (algorithms/aba.hpp). The hottest operation of ABA and the solver (once per joint per call): the
+  /// whole child is added as packets, then only the blocks the translation changes are corrected,
+  /// H by −M P and J by Z + Zᵀ (see transformed), with no 6×6 temporary.
+  void addTranslated(const ArticulatedBodyInertia& child, const Vector3<Scalar>& p) {
+    matrix_ += child.matrix_;
+    const Matrix6<Scalar>& in = child.matrix_;
+    Scalar t[3][3];  // T = M P, column k of P being p × e_k
+    for (int a = 0; a < 3; ++a) {
+      t[a][0] = in(a, 1) * p[2] - in(a, 2) * p[1];
+      t[a][1] = in(a, 2) * p[0] - in(a, 0) * p[2];
+      t[a][2] = in(a, 0) * p[1] - in(a, 1) * p[0];
+    }
+    Scalar z[3][3];
+    for (int b = 0; b < 3; ++b) {
+      Scalar w[3];
+      for (int a = 0; a < 3; ++a) {
+        matrix_(a, 3 + b) -= t[a][b];
+        matrix_(3 + b, a) -= t[a][b];
+        w[a] = in(a, 3 + b) - Scalar(0.5) * t[a][b];
       }
-    ArticulatedBodyInertia out;
-    translate(m, h, j, p, out.matrix_);
-    return out;
+      z[0][b] = p[1] * w[2] - p[2] * w[1];  // column b of P W = p × w
+      z[1][b] = p[2] * w[0] - p[0] * w[2];
+      z[2][b] = p[0] * w[1] - p[1] * w[0];
+    }
+    for (int a = 0; a < 3; ++a) {
+      matrix_(3 + a, 3 + a) += Scalar(2) * z[a][a];
+      for (int b = a + 1; b < 3; ++b) {
+        const Scalar zz = z[a][b] + z[b][a];
+        matrix_(3 + a, 3 + b) += zz;
+        matrix_(3 + b, 3 + a) += zz;
+      }
+    }
   }
 
   template <typename NewScalar>
@@ -74,32 +101,6 @@ class ArticulatedBodyInertia {
   }
 
  private:
-  // The blocks [M H; Hᵀ J], already in A's axes, moved to A's origin (x_ab's translation p).
-  static void translate(const Scalar (&m)[3][3], const Scalar (&h)[3][3], const Scalar (&j)[3][3],
-                        const Vector3<Scalar>& p, Matrix6<Scalar>& out) {
-    // T = M P column by column: column k of P is p × e_k.
-    Scalar t[3][3];
-    for (int a = 0; a < 3; ++a) {
-      t[a][0] = m[a][1] * p[2] - m[a][2] * p[1];
-      t[a][1] = m[a][2] * p[0] - m[a][0] * p[2];
-      t[a][2] = m[a][0] * p[1] - m[a][1] * p[0];
-    }
-    Scalar z[3][3];
-    for (int b = 0; b < 3; ++b) {
-      Scalar w[3];
-      for (int a = 0; a < 3; ++a) {
-        out(a, b) = m[a][b];
-        out(a, 3 + b) = out(3 + b, a) = h[a][b] - t[a][b];
-        w[a] = h[a][b] - Scalar(0.5) * t[a][b];
-      }
-      z[0][b] = p[1] * w[2] - p[2] * w[1];  // column b of P W = p × w
-      z[1][b] = p[2] * w[0] - p[0] * w[2];
-      z[2][b] = p[0] * w[1] - p[1] * w[0];
-    }
-    for (int a = 0; a < 3; ++a)
-      for (int b = a; b < 3; ++b) out(3 + a, 3 + b) = out(3 + b, 3 + a) = j[a][b] + z[a][b] + z[b][a];
-  }
-
   // out = R B Rᵀ for the 3×3 block B of the matrix at (row, col); only the upper triangle (mirrored)
   // when B is symmetric.
   void rotateBlock(const Matrix3<Scalar>& r, int row, int col, Scalar (&out)[3][3], bool symmetric) const {
