@@ -248,7 +248,7 @@ Status HybridDynamics<Scalar, Policy>::validate(const ConstVectorRef<Scalar>& q,
     if (rows == 0 || set.acceleration_energy.size() != rows)
       return Status::failure(InputError::ConstraintShape, item, -1, rows, static_cast<int>(set.acceleration_energy.size()));
     for (int row = 0; row < rows; ++row)
-      if (!set.directions.col(row).allFinite() || !detail::isFiniteScalar(set.acceleration_energy[row]))
+      if (!detail::allEntriesFinite(set.directions.col(row)) || !detail::isFiniteScalar(set.acceleration_energy[row]))
         return Status::failure(InputError::NonFiniteConstraint, item, row);
     m += rows;
   }

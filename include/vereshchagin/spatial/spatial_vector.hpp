@@ -19,8 +19,9 @@ class SpatialVector {
   }
   /// As a 6-vector ordered [linear; angular].
   Vector6<Scalar> toVector() const {
-    Vector6<Scalar> v;
-    v << linear_, angular_;
+    Vector6<Scalar> v;  // two block copies: the comma initialiser was a call of its own in the sweeps
+    v.template head<3>() = linear_;
+    v.template tail<3>() = angular_;
     return v;
   }
 
