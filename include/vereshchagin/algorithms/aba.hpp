@@ -12,7 +12,7 @@
 // bodies' own origins keep ABA's accuracy: root coordinates would carry the moment arms to the root
 // origin in every inertia and lose up to three digits on light distal links (a long-double reference
 // on the KUKA LWR: 1e-13 relative against 1e-16). Poses and velocities stay in body coordinates, and
-// ws.a is turned back into them at the end.
+// each ws.a is turned back into them as its outward step ends.
 
 #include "vereshchagin/algorithms/rnea.hpp"
 
@@ -87,8 +87,9 @@ void articulatedInwardStep(const Model<Scalar>& model, Workspace<Scalar>& ws, Bo
 
 /// ABA's last outward step at joint i, with `a_base` = −g the fictitious base acceleration (root
 /// coordinates): a'_i = a_λ moved to body i's origin + c_i, q̈_i = (u_i − U_iᵀ a'_i − extra) / D_i,
-/// ws.a_aligned[i] = a'_i + S_i q̈_i (gravity included until finishAccelerations). `extra` is the
-/// solver's constraint term w_iᵀ ν (0 for ABA).
+/// ws.a_aligned[i] = a'_i + S_i q̈_i (gravity included), and ws.a[i] the true acceleration in body
+/// coordinates (the base's −g is the same motion vector at every origin, so it is taken off as is).
+/// `extra` is the solver's constraint term w_iᵀ ν (0 for ABA).
 template <typename Scalar>
 Scalar articulatedOutwardStep(const Model<Scalar>& model, Workspace<Scalar>& ws, BodyIndex i,
                               const Motion<Scalar>& a_base, const Scalar& extra) {
@@ -99,6 +100,9 @@ Scalar articulatedOutwardStep(const Model<Scalar>& model, Workspace<Scalar>& ws,
                             a_parent.angular() + ws.c_aligned[i].angular());
   const Scalar qdd = (ws.u[i] - dot(a_in, ws.u_force[i]) - extra) / ws.d[i];
   ws.a_aligned[i] = a_in + ws.subspace_aligned[i] * qdd;
+  const Matrix3<Scalar>& r = ws.x_base[i].rotation();
+  const Motion<Scalar> a = ws.a_aligned[i] - a_base;
+  ws.a[i] = Motion<Scalar>(r.transpose() * a.linear(), r.transpose() * a.angular());
   return qdd;
 }
 
@@ -109,17 +113,6 @@ Status checkArticulatedInertias(const Model<Scalar>& model, const Workspace<Scal
   for (BodyIndex i(0); i < model.dof(); ++i)
     if (!(ws.d[i] > Scalar(0)) || !isFiniteScalar(ws.d[i])) return Status::failure(InputError::IndefiniteMassMatrix, i);
   return Status::success();
-}
-
-/// Turns the accelerations of articulatedOutwardStep into true ones in body coordinates (as
-/// forwardKinematics writes them): the base's −g is the same motion vector at every origin.
-template <typename Scalar>
-void finishAccelerations(const Model<Scalar>& model, Workspace<Scalar>& ws, const Motion<Scalar>& a_base) {
-  for (BodyIndex i(0); i < model.dof(); ++i) {
-    const Matrix3<Scalar>& r = ws.x_base[i].rotation();
-    const Motion<Scalar> a = ws.a_aligned[i] - a_base;
-    ws.a[i] = Motion<Scalar>(r.transpose() * a.linear(), r.transpose() * a.angular());
-  }
 }
 
 }  // namespace detail
@@ -143,7 +136,6 @@ Status aba(const Model<Scalar>& model, Workspace<Scalar>& ws, const ConstVectorR
   if (!s.ok()) return s;
   const Motion<Scalar> a_base(-gravity, Vector3<Scalar>::Zero());
   for (BodyIndex i(0); i < model.dof(); ++i) qdd[i] = detail::articulatedOutwardStep(model, ws, i, a_base, Scalar(0));
-  detail::finishAccelerations(model, ws, a_base);
   if (!detail::allEntriesFinite(qdd)) return Status::failure(InputError::NonFiniteResult);
   return s;
 }

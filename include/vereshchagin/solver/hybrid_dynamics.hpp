@@ -394,7 +394,6 @@ void HybridDynamics<Scalar, Policy>::outwardSweep(const Vector3<Scalar>& gravity
     const Scalar constraint_term = cc > 0 ? Scalar(w_.col(i).segment(cb, cc).dot(nu_internal_.segment(cb, cc))) : Scalar(0);
     qdd_[i] = detail::articulatedOutwardStep(model_, ws_, i, a_base, constraint_term);
   }
-  detail::finishAccelerations(model_, ws_, a_base);
 }
 
 // The wrenches −A ν on the bodies, accumulated inward in root coordinates and projected on S.
