@@ -226,6 +226,25 @@ TYPED_TEST(InertiaTest, ArticulatedTransformedIsTheCongruence) {
   }
 }
 
+// ABA's inward step adds a child's inertia to its parent's through addTranslated: the sum with the
+// translation-only congruence (and transformed, with the rotation, is built on it).
+TYPED_TEST(InertiaTest, ArticulatedAddTranslatedIsTheSumWithTheTranslatedChild) {
+  using S = TypeParam;
+  const double tol = this->tol;
+  Random rng(41);
+  for (int t = 0; t < kTrials; ++t) {
+    const ArticulatedBodyInertia<S> parent = test::randomArticulatedBodyInertia<S>(rng);
+    const ArticulatedBodyInertia<S> child = test::randomArticulatedBodyInertia<S>(rng);
+    const Vector3<S> p = test::randomTransform<S>(rng, 2.0).translation();
+    const Transform<S> x_ab(Matrix3<S>::Identity(), p);
+    const Matrix6<S> moved = test::ref::forceTransform<S>(x_ab.rotation(), p) * child.matrix() * inverseMotionMatrix(x_ab);
+    ArticulatedBodyInertia<S> sum = parent;
+    sum.addTranslated(child, p);
+    EXPECT_MATRIX_NEAR(sum.matrix(), (parent.matrix() + moved).eval(), tol);
+    EXPECT_MATRIX_NEAR(sum.matrix(), sum.matrix().transpose().eval(), tol);
+  }
+}
+
 // ---- Physical validity -------------------------------------------------------------------------
 
 template <typename Scalar>

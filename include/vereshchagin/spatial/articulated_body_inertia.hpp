@@ -3,6 +3,8 @@
 // (Featherstone, RBDA §7.2). Unlike a rigid-body inertia it has no mass/centre-of-mass form, so it is
 // stored as the matrix itself, [linear; angular] order, operating on motion and returning force.
 
+#include <cassert>
+
 #include "vereshchagin/spatial/rigid_body_inertia.hpp"
 
 namespace vereshchagin {
@@ -63,8 +65,11 @@ class ArticulatedBodyInertia {
   /// inward step hands I^a of a joint to its parent this way, its frames having the root's axes
   /// (algorithms/aba.hpp). The hottest operation of ABA and the solver (once per joint per call): the
   /// whole child is added as packets, then only the blocks the translation changes are corrected,
-  /// H by −M P and J by Z + Zᵀ (see transformed), with no 6×6 temporary.
+  /// H by −M P and J by Z + Zᵀ (see transformed), with no 6×6 temporary. `child` must be another
+  /// inertia than this one (it is read after the sum has begun: reading it all first costs ≈ 7
+  /// instructions per joint).
   void addTranslated(const ArticulatedBodyInertia& child, const Vector3<Scalar>& p) {
+    assert(&child != this && "ArticulatedBodyInertia::addTranslated: the child must be another inertia");
     matrix_ += child.matrix_;
     const Matrix6<Scalar>& in = child.matrix_;
     Scalar t[3][3];  // T = M P, column k of P being p × e_k
