@@ -1,7 +1,8 @@
 // The URDF loader: the only translation unit that includes urdfdom (and its TinyXML).
 //
-// Steps: (1) TinyXML reads the document once, for a precise XML error and for the file order of the
-// robot-level <link> and <joint> elements (urdfdom keeps both in std::maps, i.e. sorted by name);
+// Steps: (1) TinyXML reads the document once, for a precise XML error, for the text urdfdom must not
+// see (a '%': checkNoPercentSign), and for the file order of the robot-level <link> and <joint>
+// elements (urdfdom keeps both in std::maps, i.e. sorted by name);
 // (2) urdfdom parses the URDF while a console_bridge handler captures its error messages (urdfdom
 // reports some defects, e.g. a mass of "inf", only as a log message and still returns a model);
 // (3) every urdfdom link and joint becomes a LinkDescription / JointDescription, joints in file order,
@@ -11,6 +12,7 @@
 #include "vereshchagin/io/urdf.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -181,9 +183,25 @@ void checkNoLoops(const std::string& source, const ElementOrder& order) {
   }
 }
 
+/// urdfdom words some of its error messages by passing the document's own text as the printf format of
+/// console_bridge (a malformed number, a material's name), so a '%' there is a format directive: "%n"
+/// in a bad number makes it write through a garbage pointer (found by the URDF fuzzer). Refused here,
+/// before urdfdom sees the document: any attribute of `e` (and of its descendants, `deep`) except a
+/// mesh's or texture's file name, which urdfdom only stores. A number never holds a '%'.
+void checkNoPercentSign(const std::string& source, const TiXmlElement& e, bool deep) {
+  for (const TiXmlAttribute* a = e.FirstAttribute(); a != nullptr; a = a->Next()) {
+    if (std::strcmp(a->Name(), "filename") == 0 || std::strchr(a->Value(), '%') == nullptr) continue;
+    throw UrdfError(source, "line " + std::to_string(e.Row()) + ": <" + e.ValueStr() + "> " + a->Name() + "=\"" +
+                                a->Value() + "\": a '%' is not allowed here (urdfdom would read it as a printf directive)");
+  }
+  if (!deep) return;
+  for (const TiXmlElement* c = e.FirstChildElement(); c != nullptr; c = c->NextSiblingElement())
+    checkNoPercentSign(source, *c, true);
+}
+
 /// Parses the document with TinyXML (the library urdfdom itself uses): throws on malformed XML with
-/// the position of the error, and returns the names of <robot>'s <link> and <joint> children in file
-/// order. Nested elements of the same name (e.g. <transmission><joint name=...>) are not robot-level
+/// the position of the error and on a '%' where urdfdom would format it, and returns the names of
+/// <robot>'s <link> and <joint> children in file order. Nested elements of the same name (e.g. <transmission><joint name=...>) are not robot-level
 /// joints and are not listed, exactly as urdfdom ignores them.
 ElementOrder scanElementOrder(const std::string& source, const std::string& xml) {
   TiXmlDocument doc;
@@ -197,10 +215,12 @@ ElementOrder scanElementOrder(const std::string& source, const std::string& xml)
   ElementOrder order;
   const TiXmlElement* robot = doc.FirstChildElement("robot");
   if (robot == nullptr) return order;  // urdfdom reports the missing <robot> element
+  checkNoPercentSign(source, *robot, false);
   for (const TiXmlElement* e = robot->FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
+    const std::string tag = e->ValueStr();
+    if (tag == "link" || tag == "joint" || tag == "material") checkNoPercentSign(source, *e, true);
     const char* name = e->Attribute("name");
     if (name == nullptr) continue;  // urdfdom reports it
-    const std::string tag = e->ValueStr();
     if (tag == "link") order.links.emplace_back(name);
     if (tag == "joint") {
       order.joints.emplace_back(name);

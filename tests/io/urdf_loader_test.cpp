@@ -449,6 +449,7 @@ TEST(urdf_malformed, EveryFileProducesItsSpecificError) {
       {"self_loop.urdf", {"joint 'loop' connects link 'link_1' to itself"}},
       {"joint_cycle.urdf", {"'joint_2'", "'joint_3'", "form a cycle"}},
       {"second_parent_loop.urdf", {"link 'link_1' has two parent joints, 'joint_1' and 'joint_3'"}},
+      {"percent_in_number.urdf", {"line 15: <origin> xyz=\"0%nan 0.1\"", "a '%' is not allowed here"}},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.file);
@@ -685,6 +686,33 @@ TEST(urdf_conventions, IgnoredElementsDoNotChangeTheModel) {
   decorated.insert(decorated.find("</robot>"), R"(<transmission name="t"><type>x</type><joint name="j"/></transmission>
     <gazebo reference="arm"><material>Gazebo/Red</material></gazebo>)");
   expectSameModel(loadUrdfString(decorated), loadUrdfString(plain));
+}
+
+// urdfdom formats some of its messages with the document's text as the printf format (the URDF fuzzer
+// crashed it with "%n" in a bad number), so a '%' is refused before urdfdom sees the document:
+// anywhere in <robot>'s own attributes and in its links, joints and materials, except in a file name,
+// which urdfdom only stores. Elements urdfdom skips keep theirs.
+TEST(urdf_string, PercentSignsAreRefusedWhereUrdfdomWouldFormatThem) {
+  const std::string plain = document("revolute", "0 0 0", R"(<axis xyz="0 0 1"/>)");
+  auto with = [&plain](const std::string& before, const std::string& insert) {
+    std::string s = plain;
+    s.insert(s.find(before), insert);
+    return s;
+  };
+  const std::string material = with("<link name=\"base\"/>", R"(<material name="grey %s%s%n"/>)");
+  EXPECT_CONTAINS(errorOf([&] { loadUrdfString(material); }), "<material> name=\"grey %s%s%n\": a '%' is not allowed here");
+  const std::string link_name = with("<link name=\"base\"/>", R"(<link name="tip%n"/>)");
+  EXPECT_CONTAINS(errorOf([&] { loadUrdfString(link_name); }), "<link> name=\"tip%n\"");
+  const std::string version = with(" name=\"one\"", R"( version="1.%n")");
+  EXPECT_CONTAINS(errorOf([&] { loadUrdfString(version); }), "<robot> version=\"1.%n\"");
+  std::string mass = plain;
+  mass.replace(mass.find("value=\"1\""), 9, "value=\"1%\"");
+  EXPECT_CONTAINS(errorOf([&] { loadUrdfString(mass); }), "<mass> value=\"1%\"");
+  // Allowed: a mesh file name (URL-encoded), and elements urdfdom does not read.
+  const std::string mesh = with("<inertial>", R"(<visual><geometry><mesh filename="package://r/a%20b.stl"/></geometry></visual>)");
+  const std::string gazebo = with("</robot>", R"(<gazebo reference="arm"><plugin name="p" filename="x"><load value="50%"/></plugin></gazebo>)");
+  expectSameModel(loadUrdfString(mesh), loadUrdfString(plain));
+  expectSameModel(loadUrdfString(gazebo), loadUrdfString(plain));
 }
 
 TEST(urdf_model, ChainAndSubtreeExtractionOnLoadedModels) {
