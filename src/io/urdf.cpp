@@ -201,8 +201,9 @@ void checkNoPercentSign(const std::string& source, const TiXmlElement& e, bool d
 
 /// Parses the document with TinyXML (the library urdfdom itself uses): throws on malformed XML with
 /// the position of the error and on a '%' where urdfdom would format it, and returns the names of
-/// <robot>'s <link> and <joint> children in file order. Nested elements of the same name (e.g. <transmission><joint name=...>) are not robot-level
-/// joints and are not listed, exactly as urdfdom ignores them.
+/// <robot>'s <link> and <joint> children in file order. Nested elements of the same name (e.g.
+/// <transmission><joint name=...>) are not robot-level joints and are not listed, exactly as urdfdom
+/// ignores them.
 ElementOrder scanElementOrder(const std::string& source, const std::string& xml) {
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
