@@ -50,7 +50,10 @@ class Rrqr : public CouplingPolicyBase<Rrqr<ScalarT, MaxRowsT>, ScalarT, MaxRows
   void compute() {
     const int m = this->m_;
     this->computeScaling();
-    scaled_ = this->scale_.cwiseInverse().asDiagonal() * this->dense_ * this->scale_.cwiseInverse().asDiagonal();
+    // L̃ = S⁻¹ L S⁻¹ (tmp_ holds S⁻¹ until the solve).
+    for (int i = 0; i < m; ++i) tmp_[i] = Scalar(1) / this->scale_[i];
+    for (int j = 0; j < m; ++j)
+      for (int i = 0; i < m; ++i) scaled_(i, j) = tmp_[i] * this->dense_(i, j) * tmp_[j];
     qr_.compute(scaled_);
     // |r_kk| estimate the eigenvalues of L̃ (to a modest factor): good for rank, reported as such.
     pivots_ = qr_.matrixQR().diagonal().cwiseAbs();
@@ -66,13 +69,28 @@ class Rrqr : public CouplingPolicyBase<Rrqr<ScalarT, MaxRowsT>, ScalarT, MaxRows
   const Vector& pivotMagnitudes() const { return pivots_; }
 
  private:
-  // L̃ = Q R Pᵀ: ν = S⁻¹ P R⁻¹ Qᵀ S⁻¹ r (by hand: QR::solve allocates).
+  // L̃ = Q R Pᵀ: ν = S⁻¹ P R⁻¹ Qᵀ S⁻¹ r (by hand: QR::solve allocates; plain loops, since Eigen's
+  // dynamic-size product and triangular solve are out-of-line calls that cost more than their m² flops).
   void solveFullRank(const Vector& r, Vector& nu) {
-    tmp_ = r.cwiseQuotient(this->scale_);
-    workspace_.noalias() = q_.transpose() * tmp_;
-    qr_.matrixQR().template triangularView<Eigen::Upper>().solveInPlace(workspace_);
-    nu.noalias() = qr_.colsPermutation() * workspace_;
-    nu.array() /= this->scale_.array();
+    const int m = this->m_;
+    const Matrix& qr = qr_.matrixQR();
+    for (int i = 0; i < m; ++i) tmp_[i] = r[i] / this->scale_[i];
+    for (int j = 0; j < m; ++j) {  // Qᵀ S⁻¹ r
+      Scalar sum = q_(0, j) * tmp_[0];
+      for (int i = 1; i < m; ++i) sum += q_(i, j) * tmp_[i];
+      workspace_[j] = sum;
+    }
+    for (int j = m - 1; j >= 0; --j) {  // R⁻¹, by back substitution
+      Scalar sum = workspace_[j];
+      for (int k = j + 1; k < m; ++k) sum -= qr(j, k) * workspace_[k];
+      workspace_[j] = sum / qr(j, j);
+    }
+    nu.resize(m);
+    const auto& permutation = qr_.colsPermutation().indices();
+    for (int j = 0; j < m; ++j) {
+      const int i = static_cast<int>(permutation[j]);
+      nu[i] = workspace_[j] / this->scale_[i];
+    }
   }
   void reconstruct(Matrix& l) const { l = this->dense_; }
 

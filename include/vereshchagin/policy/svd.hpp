@@ -78,7 +78,11 @@ class Svd : public CouplingPolicyBase<Svd<ScalarT, MaxRowsT>, ScalarT, MaxRowsT>
     this->matchSharedDerivatives();
     matchDerivativeSizes(factor_, this->like_);
     this->computeScaling();
-    scaled_ = factor_ * this->scale_.cwiseInverse().asDiagonal();
+    // R̃ = R S⁻¹, upper triangle only (the lower one stays zero from resize()).
+    for (int j = 0; j < m; ++j) {
+      const Scalar inverse = Scalar(1) / this->scale_[j];
+      for (int i = 0; i <= j; ++i) scaled_(i, j) = factor_(i, j) * inverse;
+    }
     const bool warm = warm_start_ && !last_singular_;
     sweeps_ = warm ? svd_.computeWarm(scaled_, true) : svd_.compute(scaled_);
     lambda_ = svd_.singularValues().cwiseAbs2();
@@ -115,13 +119,23 @@ class Svd : public CouplingPolicyBase<Svd<ScalarT, MaxRowsT>, ScalarT, MaxRowsT>
   int sweeps() const { return sweeps_; }
 
  private:
-  // L⁻¹ r = S⁻¹ Ṽ Σ̃⁻² Ṽᵀ S⁻¹ r.
+  // L⁻¹ r = S⁻¹ Ṽ Σ̃⁻² Ṽᵀ S⁻¹ r (plain loops: two dynamic-size matrix-vector products were two
+  // out-of-line calls whose set-up cost more than their 2 m² multiplications).
   void solveFullRank(const Vector& r, Vector& nu) {
-    scaled_rhs_ = r.cwiseQuotient(this->scale_);
-    tmp_.noalias() = svd_.matrixV().transpose() * scaled_rhs_;
-    tmp_.array() /= lambda_.array();
-    nu.noalias() = svd_.matrixV() * tmp_;
-    nu.array() /= this->scale_.array();
+    const int m = this->m_;
+    const Matrix& v = svd_.matrixV();
+    nu.resize(m);
+    for (int i = 0; i < m; ++i) scaled_rhs_[i] = r[i] / this->scale_[i];
+    for (int j = 0; j < m; ++j) {
+      Scalar sum = v(0, j) * scaled_rhs_[0];
+      for (int i = 1; i < m; ++i) sum += v(i, j) * scaled_rhs_[i];
+      tmp_[j] = sum / lambda_[j];
+    }
+    for (int i = 0; i < m; ++i) {
+      Scalar sum = v(i, 0) * tmp_[0];
+      for (int j = 1; j < m; ++j) sum += v(i, j) * tmp_[j];
+      nu[i] = sum / this->scale_[i];
+    }
   }
   void reconstruct(Matrix& l) const { l.noalias() = factor_.transpose() * factor_; }
 
