@@ -78,7 +78,9 @@ void articulatedInwardStep(const Model<Scalar>& model, Workspace<Scalar>& ws, Bo
   if (p == kRootBody) return;
   const Vector6<Scalar> u_over_d = u_vec * (Scalar(1) / ws.d[i]);  // one division, not six
   const Vector6<Scalar> c = ws.c_aligned[i].toVector();
-  const ArticulatedBodyInertia<Scalar> ia(Matrix6<Scalar>(inertia - u_over_d * u_vec.transpose()));
+  // I^a = I^A − U Uᵀ/D in place: I^A_i is not needed again, and there is no 6 × 6 temporary.
+  ArticulatedBodyInertia<Scalar>& ia = ws.inertia_articulated[i];
+  ia.matrix().noalias() -= u_over_d * u_vec.transpose();
   const Force<Scalar> pa = Force<Scalar>::fromVector(Vector6<Scalar>(bias + ia.matrix() * c + u_over_d * ws.u[i]));
   const Vector3<Scalar> offset = alignedOffset(model, ws, i);
   ws.inertia_articulated[p].addTranslated(ia, offset);

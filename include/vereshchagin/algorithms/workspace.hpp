@@ -71,7 +71,7 @@ struct Workspace {
   std::vector<Motion<Scalar>> subspace_aligned;                ///< S_i
   std::vector<Motion<Scalar>> c_aligned;                       ///< c_i
   std::vector<Motion<Scalar>> a_aligned;                       ///< a_i with the base at −g (gravity included)
-  std::vector<ArticulatedBodyInertia<Scalar>> inertia_articulated;  ///< I^A
+  std::vector<ArticulatedBodyInertia<Scalar>> inertia_articulated;  ///< I^A; after the inward step I^a (bodies with a parent)
   std::vector<Force<Scalar>> bias_articulated;                 ///< p^A
   std::vector<Force<Scalar>> u_force;                          ///< U = I^A S
   VectorX<Scalar> d;                                           ///< ABA: D = Sᵀ I^A S + rotor inertia
