@@ -80,10 +80,9 @@ class Rrqr : public CouplingPolicyBase<Rrqr<ScalarT, MaxRowsT>, ScalarT, MaxRows
       for (int i = 1; i < m; ++i) sum += q_(i, j) * tmp_[i];
       workspace_[j] = sum;
     }
-    for (int j = m - 1; j >= 0; --j) {  // R⁻¹, by back substitution
-      Scalar sum = workspace_[j];
-      for (int k = j + 1; k < m; ++k) sum -= qr(j, k) * workspace_[k];
-      workspace_[j] = sum / qr(j, j);
+    for (int j = m - 1; j >= 0; --j) {  // R⁻¹, by back substitution column by column (contiguous)
+      workspace_[j] /= qr(j, j);
+      for (int i = 0; i < j; ++i) workspace_[i] -= qr(i, j) * workspace_[j];
     }
     nu.resize(m);
     const auto& permutation = qr_.colsPermutation().indices();

@@ -125,17 +125,17 @@ class Svd : public CouplingPolicyBase<Svd<ScalarT, MaxRowsT>, ScalarT, MaxRowsT>
     const int m = this->m_;
     const Matrix& v = svd_.matrixV();
     nu.resize(m);
+    if (m == 0) return;
     for (int i = 0; i < m; ++i) scaled_rhs_[i] = r[i] / this->scale_[i];
     for (int j = 0; j < m; ++j) {
       Scalar sum = v(0, j) * scaled_rhs_[0];
       for (int i = 1; i < m; ++i) sum += v(i, j) * scaled_rhs_[i];
       tmp_[j] = sum / lambda_[j];
     }
-    for (int i = 0; i < m; ++i) {
-      Scalar sum = v(i, 0) * tmp_[0];
-      for (int j = 1; j < m; ++j) sum += v(i, j) * tmp_[j];
-      nu[i] = sum / this->scale_[i];
-    }
+    for (int i = 0; i < m; ++i) nu[i] = v(i, 0) * tmp_[0];
+    for (int j = 1; j < m; ++j)  // by columns of V (contiguous; at m = 500 rows would miss the cache)
+      for (int i = 0; i < m; ++i) nu[i] += v(i, j) * tmp_[j];
+    for (int i = 0; i < m; ++i) nu[i] /= this->scale_[i];
   }
   void reconstruct(Matrix& l) const { l.noalias() = factor_.transpose() * factor_; }
 
