@@ -157,21 +157,10 @@ class OneSidedJacobiSvd {
     return true;
   }
 
-  // Two rows at a time: gcc turns each pair into packet operations, where it vectorises a loop over
-  // single rows of unknown count behind run-time overlap checks that cost more than a task's six rows.
   static void rotate(Matrix& x, int p, int q, const Scalar& c, const Scalar& s) {
     Scalar* xp = x.col(p).data();
     Scalar* xq = x.col(q).data();
-    const Eigen::Index n = x.rows();
-    Eigen::Index i = 0;
-    for (; i + 1 < n; i += 2) {
-      const Scalar a0 = xp[i], a1 = xp[i + 1], b0 = xq[i], b1 = xq[i + 1];
-      xp[i] = c * a0 - s * b0;
-      xp[i + 1] = c * a1 - s * b1;
-      xq[i] = s * a0 + c * b0;
-      xq[i + 1] = s * a1 + c * b1;
-    }
-    if (i < n) {
+    for (Eigen::Index i = 0; i < x.rows(); ++i) {
       const Scalar a = xp[i], b = xq[i];
       xp[i] = c * a - s * b;
       xq[i] = s * a + c * b;
