@@ -2,7 +2,7 @@
 # Builds the benchmarks (preset `bench`: -O3 -DNDEBUG), runs the three programs with JSON output, records
 # the machine, and draws docs/figures/ (PNG) plus the Markdown tables used in docs/benchmarks.md.
 #
-#   benchmarks/run_benchmarks.sh                 # everything, about 4 minutes on 2 cores
+#   benchmarks/run_benchmarks.sh                 # everything, about 7 minutes on 2 cores (plus the build)
 #   BENCH_FILTER='kuka' benchmarks/run_benchmarks.sh --benchmark_min_time=0.2   # extra flags go to both
 #   BENCH_PRESET=bench-clang benchmarks/run_benchmarks.sh    # another build (bench-native, bench-clang)
 #   BENCH_PRESETS='bench bench-native bench-clang' benchmarks/run_benchmarks.sh   # builds compared
