@@ -61,7 +61,7 @@ class Rrqr : public CouplingPolicyBase<Rrqr<ScalarT, MaxRowsT>, ScalarT, MaxRows
     const int k = m - this->rank_;
     qr_.householderQ().evalTo(q_, workspace_);
     for (int a = 0; a < k; ++a)
-      this->null_.col(a) = this->scale_.cwiseInverse().cwiseProduct(q_.col(this->rank_ + a));
+      this->null_.col(a) = tmp_.cwiseProduct(q_.col(this->rank_ + a));  // S⁻¹ q
     this->finishLost(k);
   }
   /// |r_kk| of the pivoted QR of the unit-scaled L (pivot order): rank-revealing estimates, not
