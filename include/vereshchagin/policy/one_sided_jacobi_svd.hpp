@@ -158,9 +158,16 @@ class OneSidedJacobiSvd {
   }
 
   static void rotate(Matrix& x, int p, int q, const Scalar& c, const Scalar& s) {
-    Scalar* xp = x.col(p).data();
-    Scalar* xq = x.col(q).data();
-    for (Eigen::Index i = 0; i < x.rows(); ++i) {
+    rotateColumns(x.col(p).data(), x.col(q).data(), x.rows(), c, s);
+  }
+  // Two distinct columns never overlap: saying so (__restrict) spares the compiler the run-time overlap
+  // check it ran before every rotation. clang also unrolled the vectorised loop twice, which on columns
+  // of a few rows costs more in set-up and remainder than it saves (callgrind), hence the pragma.
+  static void rotateColumns(Scalar* __restrict xp, Scalar* __restrict xq, Eigen::Index n, const Scalar c, const Scalar s) {
+#if defined(__clang__)
+#pragma clang loop unroll(disable)
+#endif
+    for (Eigen::Index i = 0; i < n; ++i) {
       const Scalar a = xp[i], b = xq[i];
       xp[i] = c * a - s * b;
       xq[i] = s * a + c * b;
