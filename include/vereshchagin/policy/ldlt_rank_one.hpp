@@ -82,12 +82,7 @@ class LdltRankOne : public CouplingPolicyBase<LdltRankOne<ScalarT, MaxRowsT>, Sc
       const Scalar beta = alpha * p * d_new_inv;
       alpha = alpha * dj * d_new_inv;  // becomes 0 when the column was empty: the update is fully absorbed
       pivots_[j] = d_new;
-      for (int i = j + 1; i < end; ++i) {
-        const Scalar taken = p * lower_(i, j);
-        z_[i] -= taken;
-        magnitude_[i] += abs(taken);
-        lower_(i, j) += beta * z_[i];
-      }
+      if (j + 1 < end) updateBelowPivot(&z_[j + 1], &magnitude_[j + 1], &lower_(j + 1, j), end - j - 1, p, beta);
     }
   }
   /// Scaled pivots: rank, status and the lost combinations (the factor itself is already complete).
@@ -128,6 +123,19 @@ class LdltRankOne : public CouplingPolicyBase<LdltRankOne<ScalarT, MaxRowsT>, Sc
     for (int j = 0; j < m; ++j) nu[j] /= pivots_[j];
     for (int j = m - 1; j >= 0; --j)
       for (int i = j + 1; i < m; ++i) nu[j] -= lower_(i, j) * nu[i];
+  }
+  // C1's step below pivot j: z ← z − p F_·j (with |p F_·j| added to z's rounding level), then
+  // F_·j += β z. The three never overlap; saying so (__restrict) spares the compiler the run-time
+  // overlap checks it would run before every one of these short loops.
+  static void updateBelowPivot(Scalar* __restrict z, Scalar* __restrict magnitude, Scalar* __restrict column,
+                               int count, const Scalar p, const Scalar beta) {
+    using std::abs;
+    for (int i = 0; i < count; ++i) {
+      const Scalar taken = p * column[i];
+      z[i] -= taken;
+      magnitude[i] += abs(taken);
+      column[i] += beta * z[i];
+    }
   }
   void reconstruct(Matrix& l) const {
     scaled_lower_ = lower_ * pivots_.asDiagonal();
