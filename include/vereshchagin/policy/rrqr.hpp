@@ -41,16 +41,13 @@ class Rrqr : public CouplingPolicyBase<Rrqr<ScalarT, MaxRowsT>, ScalarT, MaxRows
   void rankUpdate(const TermVector& w, const Scalar& sigma, int begin) {
     this->addToDiagonal(w, sigma, begin);
     const int count = static_cast<int>(w.size());
-    for (int b = 0; b < count; ++b) {
-      const Scalar sigma_wb = sigma * w[b];
-      for (int a = 0; a < count; ++a) this->dense_(begin + a, begin + b) += w[a] * sigma_wb;
-    }
+    for (int b = 0; b < count; ++b) addScaled(&this->dense_(begin, begin + b), w.data(), count, sigma * w[b]);
   }
   /// Pivoted QR of L̃: rank, status and the lost combinations.
   void compute() {
     const int m = this->m_;
     this->computeScaling();
-    // L̃ = S⁻¹ L S⁻¹ (tmp_ holds S⁻¹ until the solve).
+    // L̃ = S⁻¹ L S⁻¹ (tmp_ keeps S⁻¹ for the lost combinations).
     for (int i = 0; i < m; ++i) tmp_[i] = Scalar(1) / this->scale_[i];
     for (int j = 0; j < m; ++j)
       for (int i = 0; i < m; ++i) scaled_(i, j) = tmp_[i] * this->dense_(i, j) * tmp_[j];
@@ -59,9 +56,11 @@ class Rrqr : public CouplingPolicyBase<Rrqr<ScalarT, MaxRowsT>, ScalarT, MaxRows
     pivots_ = qr_.matrixQR().diagonal().cwiseAbs();
     this->classify(pivots_);
     const int k = m - this->rank_;
-    qr_.householderQ().evalTo(q_, workspace_);
-    for (int a = 0; a < k; ++a)
-      this->null_.col(a) = tmp_.cwiseProduct(q_.col(this->rank_ + a));  // S⁻¹ q
+    if (k > 0) {  // Q only for the lost combinations: the full-rank solve applies the reflectors themselves
+      qr_.householderQ().evalTo(q_, workspace_);
+      for (int a = 0; a < k; ++a)
+        this->null_.col(a) = tmp_.cwiseProduct(q_.col(this->rank_ + a));  // S⁻¹ q
+    }
     this->finishLost(k);
   }
   /// |r_kk| of the pivoted QR of the unit-scaled L (pivot order): rank-revealing estimates, not
@@ -71,14 +70,19 @@ class Rrqr : public CouplingPolicyBase<Rrqr<ScalarT, MaxRowsT>, ScalarT, MaxRows
  private:
   // L̃ = Q R Pᵀ: ν = S⁻¹ P R⁻¹ Qᵀ S⁻¹ r (by hand: QR::solve allocates; plain loops, since Eigen's
   // dynamic-size product and triangular solve are out-of-line calls that cost more than their m² flops).
+  // Qᵀ = H_{m−1} ⋯ H_0 is applied reflector by reflector, H_j = I − τ_j v_j v_jᵀ with v_j = (0, …, 0, 1,
+  // QR(j+1:m, j)): as many flops as a product with Q, without forming Q (which cost more than the solve).
   void solveFullRank(const Vector& r, Vector& nu) {
     const int m = this->m_;
     const Matrix& qr = qr_.matrixQR();
-    for (int i = 0; i < m; ++i) tmp_[i] = r[i] / this->scale_[i];
+    const auto& tau = qr_.hCoeffs();
+    for (int i = 0; i < m; ++i) workspace_[i] = r[i] / this->scale_[i];
     for (int j = 0; j < m; ++j) {  // Qᵀ S⁻¹ r
-      Scalar sum = q_(0, j) * tmp_[0];
-      for (int i = 1; i < m; ++i) sum += q_(i, j) * tmp_[i];
-      workspace_[j] = sum;
+      Scalar projection = workspace_[j];
+      for (int i = j + 1; i < m; ++i) projection += qr(i, j) * workspace_[i];
+      projection *= tau[j];
+      workspace_[j] -= projection;
+      for (int i = j + 1; i < m; ++i) workspace_[i] -= projection * qr(i, j);
     }
     for (int j = m - 1; j >= 0; --j) {  // R⁻¹, by back substitution column by column (contiguous)
       workspace_[j] /= qr(j, j);
@@ -92,6 +96,11 @@ class Rrqr : public CouplingPolicyBase<Rrqr<ScalarT, MaxRowsT>, ScalarT, MaxRows
     }
   }
   void reconstruct(Matrix& l) const { l = this->dense_; }
+  // y += f x over `count` entries (a column of L and w never overlap: __restrict spares the compiler
+  // its run-time overlap check before each of these short loops).
+  static void addScaled(Scalar* __restrict y, const Scalar* __restrict x, int count, const Scalar f) {
+    for (int a = 0; a < count; ++a) y[a] += x[a] * f;
+  }
 
   Matrix scaled_, q_;
   Eigen::ColPivHouseholderQR<Matrix> qr_;
