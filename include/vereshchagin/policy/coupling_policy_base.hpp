@@ -70,7 +70,8 @@ class CouplingCore {
   // d += σ w² entry by entry. A plain loop: for the few rows of a task, a dynamic-size Eigen expression
   // costs more in set-up than in arithmetic (callgrind); __restrict (d and w never overlap) spares it
   // the run-time overlap check before the loop.
-  static void addScaledSquares(Scalar* __restrict d, const Scalar* __restrict w, Eigen::Index count, const Scalar sigma) {
+  static void addScaledSquares(Scalar* __restrict d, const Scalar* __restrict w, Eigen::Index count,
+                               const Scalar sigma) {
     for (Eigen::Index k = 0; k < count; ++k) d[k] += sigma * (w[k] * w[k]);
   }
   /// For AutoDiff scalars: remembers a value with the stream's derivative size, so that storage that

@@ -163,7 +163,8 @@ class OneSidedJacobiSvd {
   // Two distinct columns never overlap: saying so (__restrict) spares the compiler the run-time overlap
   // check it ran before every rotation. clang also unrolled the vectorised loop twice, which on columns
   // of a few rows costs more in set-up and remainder than it saves (callgrind), hence the pragma.
-  static void rotateColumns(Scalar* __restrict xp, Scalar* __restrict xq, Eigen::Index n, const Scalar c, const Scalar s) {
+  static void rotateColumns(Scalar* __restrict xp, Scalar* __restrict xq, Eigen::Index n, const Scalar c,
+                            const Scalar s) {
 #if defined(__clang__)
 #pragma clang loop unroll(disable)
 #endif
