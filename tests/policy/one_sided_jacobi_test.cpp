@@ -2,7 +2,8 @@
 // against its own definition: V orthogonal, the columns of A V orthogonal with norms σ (descending),
 // on random square matrices, on column-graded triangular factors down to σ_min/σ_max = 1e-15 (where the
 // relative accuracy of small σ is the reason the policy works on a square-root factor), on exactly
-// rank-deficient ones and zero columns, and without allocating.
+// rank-deficient ones and zero columns, and without allocating; and its decomposition from the rows
+// (computeFromRows) against the one from the columns.
 
 #include <cmath>
 #include <random>
@@ -54,18 +55,52 @@ double checkDecomposition(const Svd& svd, const MatrixX<double>& a, const Vector
 TEST(OneSidedJacobiSvd, RandomMatricesMatchEigen) {
   std::mt19937 rng(11);
   std::normal_distribution<double> normal;
-  for (int m : {1, 2, 3, 6, 12, 30}) {
-    Svd svd;
-    svd.resize(m);
-    for (int trial = 0; trial < 20; ++trial) {
-      MatrixX<double> a(m, m);
-      for (int i = 0; i < m; ++i)
-        for (int j = 0; j < m; ++j) a(i, j) = normal(rng);
-      const int sweeps = svd.compute(a);
-      EXPECT_LE(sweeps, 15) << "m = " << m;
-      const VectorX<double> expected = Eigen::BDCSVD<MatrixX<double>>(a).singularValues();
-      EXPECT_LT(checkDecomposition(svd, a, expected), 1e-12) << "m = " << m << ", trial " << trial;
+  for (bool from_rows : {false, true}) {
+    for (int m : {1, 2, 3, 6, 12, 30}) {
+      Svd svd;
+      svd.resize(m);
+      for (int trial = 0; trial < 20; ++trial) {
+        MatrixX<double> a(m, m);
+        for (int i = 0; i < m; ++i)
+          for (int j = 0; j < m; ++j) a(i, j) = normal(rng);
+        const int sweeps = from_rows ? svd.computeFromRows(a) : svd.compute(a);
+        EXPECT_LE(sweeps, 15) << "m = " << m;
+        const VectorX<double> expected = Eigen::BDCSVD<MatrixX<double>>(a).singularValues();
+        EXPECT_LT(checkDecomposition(svd, a, expected), 1e-12)
+            << "m = " << m << ", trial " << trial << (from_rows ? ", from the rows" : "");
+      }
     }
+  }
+}
+
+TEST(OneSidedJacobiSvd, FromTheRowsAgreesWithFromTheColumnsOnWellConditionedTriangularFactors) {
+  // The Svd policy decomposes R̃ from its rows only when the task is of full rank and well conditioned
+  // (λ̃_min ≥ 1e-6 λ̃_max, so κ(R̃) ≤ 1e3): unit columns, as R̃ has, and condition numbers up to that.
+  std::mt19937 rng(13);
+  for (int m : {2, 3, 6, 10}) {
+    Svd columns, rows;
+    columns.resize(m);
+    rows.resize(m);
+    double worst_sigma = 0.0, worst_v = 0.0;
+    for (int trial = 0; trial < 50; ++trial) {
+      VectorX<double> sigma(m);
+      for (int j = 0; j < m; ++j) sigma[j] = std::pow(10.0, -3.0 * j / (m - 1));
+      const MatrixX<double> b = withSingularValues(sigma, rng);
+      MatrixX<double> a = Eigen::HouseholderQR<MatrixX<double>>(b).matrixQR().triangularView<Eigen::Upper>();
+      for (int j = 0; j < m; ++j) a.col(j).normalize();
+      columns.compute(a);
+      EXPECT_LE(rows.computeFromRows(a), 10) << "m = " << m;
+      const VectorX<double> expected = Eigen::BDCSVD<MatrixX<double>>(a).singularValues();
+      checkDecomposition(rows, a, expected);
+      for (int j = 0; j < m; ++j) {
+        const double sc = columns.singularValues()[j];
+        worst_sigma = std::max(worst_sigma, std::abs(rows.singularValues()[j] - sc) / sc);
+        // The same singular vector up to sign (the singular values are distinct here).
+        worst_v = std::max(worst_v, 1.0 - std::abs(rows.matrixV().col(j).dot(columns.matrixV().col(j))));
+      }
+    }
+    EXPECT_LT(worst_sigma, 1e-13) << "m = " << m;
+    EXPECT_LT(worst_v, 1e-13) << "m = " << m;
   }
 }
 
@@ -125,6 +160,31 @@ TEST(OneSidedJacobiSvd, RankDeficientAndZeroColumns) {
   EXPECT_MATRIX_NEAR(svd.matrixV(), (MatrixX<double>::Identity(6, 6)), 0.0);
 }
 
+TEST(OneSidedJacobiSvd, FromTheRowsGivesZeroVectorsForZeroSingularValuesAndNoWarmStart) {
+  MatrixX<double> z = MatrixX<double>::Zero(4, 4);
+  z(0, 0) = 2.0;
+  z(0, 2) = 1.0;
+  z(1, 1) = -3.0;
+  Svd svd;
+  svd.resize(4);
+  svd.computeFromRows(z);
+  EXPECT_DOUBLE_EQ(svd.singularValues()[0], 3.0);
+  EXPECT_DOUBLE_EQ(svd.singularValues()[1], std::sqrt(5.0));
+  EXPECT_EQ(svd.singularValues()[2], 0.0);
+  EXPECT_EQ(svd.singularValues()[3], 0.0);
+  // V's first two columns are unit right singular vectors; the other two are undefined and come out zero.
+  EXPECT_MATRIX_NEAR((z * svd.matrixV().col(0)).cwiseAbs(), (VectorX<double>::Unit(4, 1) * 3.0), 1e-15);
+  EXPECT_NEAR(svd.matrixV().col(1).norm(), 1.0, 1e-15);
+  EXPECT_EQ(svd.matrixV().rightCols(2).norm(), 0.0);
+  // Such a V is no start for computeWarm(): it starts from V = I, exactly as compute().
+  Svd fresh;
+  fresh.resize(4);
+  const int cold_sweeps = fresh.compute(z);
+  EXPECT_EQ(svd.computeWarm(z, false), cold_sweeps);
+  EXPECT_EQ(svd.matrixV(), fresh.matrixV());
+  EXPECT_EQ(svd.singularValues(), fresh.singularValues());
+}
+
 TEST(OneSidedJacobiSvd, ComputeAllocatesNothing) {
   std::mt19937 rng(3);
   VectorX<double> sigma(6);
@@ -134,6 +194,8 @@ TEST(OneSidedJacobiSvd, ComputeAllocatesNothing) {
   svd.resize(6);
   test::NoAllocationGuard guard;
   svd.compute(a);
+  svd.computeFromRows(a);
+  svd.computeWarm(a, false);
   EXPECT_EQ(guard.stop(), 0u);
 }
 

@@ -67,6 +67,7 @@ struct Worst {
   double sigma = 0, nu = 0, qdd = 0;
   int calls = 0, singular = 0;
   long cold_sweeps = 0, warm_sweeps = 0;
+  long identity_sweeps = 0;  // the warm start's own Jacobi (from the columns) started from V = I instead
 };
 
 /// One state, solved by the warm solver (its history is whatever came before) and by a fresh cold one.
@@ -84,6 +85,14 @@ void compareWithCold(Solver& warm, const Model<double>& model, const Sample& s, 
   ++worst.calls;
   worst.cold_sweeps += pc.sweeps();
   worst.warm_sweeps += pw.sweeps();
+  {
+    // R̃ = R with unit columns: what the policy decomposes, to rounding.
+    MatrixX<double> scaled = pc.squareRootFactor();
+    for (int j = 0; j < m; ++j) scaled.col(j).normalize();
+    detail::OneSidedJacobiSvd<double> from_identity;
+    from_identity.resize(m);
+    worst.identity_sweeps += from_identity.compute(scaled);
+  }
   const Eigen::VectorXd& lw = pw.scaledEigenvalues();
   const Eigen::VectorXd& lc = pc.scaledEigenvalues();
   // σ̃ = √λ̃: compared in units of σ̃_max.
@@ -147,14 +156,17 @@ TEST(SvdWarmStart, TrajectoryThroughTheStretchedPoseMatchesColdToRounding) {
       if (testing::Test::HasFatalFailure()) return;
     }
     std::printf("m = %d: worst |Δσ̃|/(eps σ̃max) %.2g, |Δν|/(eps κ |ν|) %.2g, |Δq̈|/(eps κ max(|q̈|, |ν|)) %.2g; "
-                "%d singular calls; sweeps per call cold %.2f, warm %.2f\n",
-                m, worst.sigma, worst.nu, worst.qdd, worst.singular,
-                double(worst.cold_sweeps) / worst.calls, double(worst.warm_sweeps) / worst.calls);
+                "%d singular calls; sweeps per call cold %.2f, warm %.2f, from V = I %.2f\n",
+                m, worst.sigma, worst.nu, worst.qdd, worst.singular, double(worst.cold_sweeps) / worst.calls,
+                double(worst.warm_sweeps) / worst.calls, double(worst.identity_sweeps) / worst.calls);
     expectWithinRounding(worst);
     EXPECT_GE(worst.singular, 1);  // q = 0 was reached (rank 1 for m = 3, 3 for m = 6)
-    // The point of it: on a 1 kHz trajectory the sweeps drop from six or seven to about four.
+    // The point of it: on a 1 kHz trajectory the sweeps of the Jacobi it starts drop from six or seven
+    // (m = 6; about five for m = 3) to about four, and it takes fewer than the cold solver, which
+    // decomposes R̃ from its rows (about four sweeps for m = 3, six for m = 6 near the stretched pose).
     EXPECT_LE(double(worst.warm_sweeps) / worst.calls, 4.5);
-    EXPECT_GE(double(worst.cold_sweeps - worst.warm_sweeps) / worst.calls, 1.5);
+    EXPECT_GE(double(worst.identity_sweeps - worst.warm_sweeps) / worst.calls, 1.5);
+    EXPECT_GE(double(worst.cold_sweeps - worst.warm_sweeps) / worst.calls, m == 3 ? 0.75 : 1.5);
   }
 }
 
@@ -205,9 +217,9 @@ TEST(SvdWarmStart, RandomJumpsMatchColdToRounding) {
       if (testing::Test::HasFatalFailure()) return;
     }
     std::printf("m = %d: worst |Δσ̃|/(eps σ̃max) %.2g, |Δν|/(eps κ |ν|) %.2g, |Δq̈|/(eps κ max(|q̈|, |ν|)) %.2g; "
-                "%d singular calls; sweeps per call cold %.2f, warm %.2f\n",
-                m, worst.sigma, worst.nu, worst.qdd, worst.singular,
-                double(worst.cold_sweeps) / worst.calls, double(worst.warm_sweeps) / worst.calls);
+                "%d singular calls; sweeps per call cold %.2f, warm %.2f, from V = I %.2f\n",
+                m, worst.sigma, worst.nu, worst.qdd, worst.singular, double(worst.cold_sweeps) / worst.calls,
+                double(worst.warm_sweeps) / worst.calls, double(worst.identity_sweeps) / worst.calls);
     expectWithinRounding(worst);
     EXPECT_GE(worst.singular, 120);  // every stretched and twisted-stretched pose (and maybe a near one)
   }

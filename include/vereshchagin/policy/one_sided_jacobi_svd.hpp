@@ -13,6 +13,7 @@
 // depends on where they started.
 // Storage is sized in resize(m); compute() and computeWarm() allocate nothing and never throw.
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <type_traits>
@@ -33,6 +34,7 @@ class OneSidedJacobiSvd {
     sigma_.setZero(m);
     norms_.setZero(m);
     have_previous_ = false;
+    orderPairs(m);
   }
 
   /// Decomposes `a` (m × m, finite), starting from V = I. Returns the number of sweeps it took
@@ -42,7 +44,18 @@ class OneSidedJacobiSvd {
   int compute(const Eigen::MatrixBase<Derived>& a) {
     columns_ = a;
     v_.setIdentity();
-    return sweepAndSort(false);
+    return sweepAndSort(Sweeps::FromColumns);
+  }
+
+  /// The same decomposition by Jacobi on the rows of `a` (on aᵀ, from the identity): aᵀ = V Σ Uᵀ, so
+  /// the rotated columns are V Σ, and V comes out as them normalised, without accumulating a single
+  /// rotation (half of compute()'s work on small matrices). V is as accurate as compute()'s for a
+  /// matrix of full rank; a column of V whose singular value is exactly zero comes out zero, so
+  /// use compute() when the rank matters.
+  template <typename Derived>
+  int computeFromRows(const Eigen::MatrixBase<Derived>& a) {
+    columns_ = a.transpose();
+    return sweepAndSort(Sweeps::FromRows);
   }
 
   /// The same decomposition, starting from the right singular vectors of the previous compute() or
@@ -66,7 +79,7 @@ class OneSidedJacobiSvd {
         for (int k = first + 1; k < m; ++k) sum += a.coeff(i, k) * v_.coeff(k, j);
         columns_.coeffRef(i, j) = sum;
       }
-    return sweepAndSort(true);
+    return sweepAndSort(Sweeps::Warm);
   }
 
   /// Forgets the previous V: the next computeWarm() starts from V = I, exactly as compute().
@@ -80,40 +93,57 @@ class OneSidedJacobiSvd {
   static constexpr int kMaxSweeps = 60;
 
  private:
-  // Cyclic sweeps over all pairs until none needs a rotation, then σ = the column norms, descending.
-  // `warm`: columns of A V_prev at or below tol · the largest are rounding noise of that product (a
+  // FromColumns is the original algorithm, which the policy keeps bit for bit for singular and
+  // near-singular tasks: the pairs in cyclic order (row by row of the upper triangle), the test with
+  // square roots, V the product of the rotations. Warm and FromRows take the pairs in round-robin
+  // order, whose rounds are disjoint pairs: a rotation there does not wait for the one before it (the
+  // latency of its divisions and square roots), and the test is squared. FromRows accumulates no V:
+  // the columns end as V Σ.
+  enum class Sweeps { FromColumns, Warm, FromRows };
+
+  // Sweeps over all pairs until none needs a rotation, then σ = the column norms, descending.
+  // Warm: columns of A V_prev at or below tol · the largest are rounding noise of that product (a
   // direction A annihilates); they are left alone, as compute() leaves exactly zero columns alone.
   // Rotating them would chase the noise for ever: each rotation against a large column makes them
   // smaller but no more orthogonal (relative to their own norm), and the sweeps do not converge.
-  int sweepAndSort(bool warm) {
+  int sweepAndSort(Sweeps mode) {
     using std::abs;
     using std::sqrt;
     const int m = static_cast<int>(columns_.cols());
     const Scalar tol = Scalar(m) * std::numeric_limits<Scalar>::epsilon();
+    const bool original = mode == Sweeps::FromColumns, accumulate = mode != Sweeps::FromRows;
+    const PairList& pairs = original ? cyclic_ : round_robin_;
     int sweep = 0;
     for (; sweep < kMaxSweeps; ++sweep) {
       for (int j = 0; j < m; ++j) norms_[j] = columns_.col(j).squaredNorm();  // no drift across sweeps
-      const Scalar floor = warm && m > 0 ? tol * tol * norms_.maxCoeff() : Scalar(0);
+      const Scalar floor = mode == Sweeps::Warm && m > 0 ? tol * tol * norms_.maxCoeff() : Scalar(0);
       bool rotated = false;
-      for (int p = 0; p < m - 1; ++p)
-        for (int q = p + 1; q < m; ++q) {
-          const Scalar alpha = norms_[p], beta = norms_[q];
-          if (!(alpha > floor) || !(beta > floor)) continue;
-          const Scalar gamma = columns_.col(p).dot(columns_.col(q));
-          if (!(abs(gamma) > tol * sqrt(alpha) * sqrt(beta))) continue;
-          rotated = true;
-          // The rotation (c, s) that makes the pair orthogonal, with |t| = |s/c| ≤ 1.
-          const Scalar zeta = (beta - alpha) / (Scalar(2) * gamma);
-          const Scalar t = (zeta >= Scalar(0) ? Scalar(1) : Scalar(-1)) / (abs(zeta) + sqrt(Scalar(1) + zeta * zeta));
-          const Scalar c = Scalar(1) / sqrt(Scalar(1) + t * t), s = c * t;
-          rotate(columns_, p, q, c, s);
-          rotate(v_, p, q, c, s);
-          norms_[p] = alpha - t * gamma;
-          norms_[q] = beta + t * gamma;
-        }
+      for (Eigen::Index k = 0; k < pairs.cols(); ++k) {
+        const int p = pairs(0, k), q = pairs(1, k);
+        const Scalar alpha = norms_[p], beta = norms_[q];
+        if (!(alpha > floor) || !(beta > floor)) continue;
+        const Scalar gamma = columns_.col(p).dot(columns_.col(q));
+        if (!pairNeedsRotation(alpha, beta, gamma, tol, !original)) continue;
+        rotated = true;
+        // The rotation (c, s) that makes the pair orthogonal, with |t| = |s/c| ≤ 1.
+        const Scalar zeta = (beta - alpha) / (Scalar(2) * gamma);
+        const Scalar t = (zeta >= Scalar(0) ? Scalar(1) : Scalar(-1)) / (abs(zeta) + sqrt(Scalar(1) + zeta * zeta));
+        const Scalar c = Scalar(1) / sqrt(Scalar(1) + t * t), s = c * t;
+        rotate(columns_, p, q, c, s);
+        if (accumulate) rotate(v_, p, q, c, s);
+        norms_[p] = alpha - t * gamma;
+        norms_[q] = beta + t * gamma;
+      }
       if (!rotated) break;
     }
     for (int j = 0; j < m; ++j) sigma_[j] = columns_.col(j).norm();
+    bool v_orthonormal = true;
+    if (!accumulate)
+      for (int j = 0; j < m; ++j) {
+        v_orthonormal = v_orthonormal && sigma_[j] > Scalar(0);
+        const Scalar inverse = sigma_[j] > Scalar(0) ? Scalar(1) / sigma_[j] : Scalar(0);
+        for (int i = 0; i < m; ++i) v_.coeffRef(i, j) = columns_.coeff(i, j) * inverse;
+      }
     // Descending order (selection sort: m swaps of V's columns at most).
     for (int j = 0; j < m - 1; ++j) {
       int largest = j;
@@ -123,8 +153,22 @@ class OneSidedJacobiSvd {
       std::swap(sigma_[j], sigma_[largest]);
       v_.col(j).swap(v_.col(largest));
     }
-    have_previous_ = sweep < kMaxSweeps;
+    have_previous_ = sweep < kMaxSweeps && v_orthonormal;  // a start for computeWarm()
     return sweep + 1;
+  }
+
+  // |γ| > tol √α √β, or squared, γ² > tol² α β, without the two square roots, where α β can neither
+  // underflow nor overflow (at 1e-250 a pair that needs a rotation still has γ² ≥ 1e-280, so the
+  // squared test stays exact; below, the roots). AutoDiff scalars always take the roots.
+  static bool pairNeedsRotation(const Scalar& alpha, const Scalar& beta, const Scalar& gamma, const Scalar& tol,
+                                bool squared) {
+    using std::abs;
+    using std::sqrt;
+    if constexpr (std::is_arithmetic<Scalar>::value) {  // AutoDiff: constants and derivatives do not mix
+      const Scalar product = alpha * beta;
+      if (squared && product > Scalar(1e-250) && product < Scalar(1e250)) return gamma * gamma > tol * tol * product;
+    }
+    return abs(gamma) > tol * sqrt(alpha) * sqrt(beta);
   }
 
   // The previous V, re-orthonormalised by one pass of modified Gram–Schmidt (it is orthogonal to
@@ -175,8 +219,36 @@ class OneSidedJacobiSvd {
     }
   }
 
+  // The m (m − 1) / 2 pairs (p < q) of a sweep, in cyclic order, and in round-robin order (the circle
+  // method: player m − 1, or a bye for odd m, stays put while the others rotate, m − 1 or m rounds).
+  void orderPairs(int m) {
+    const int count = m * (m - 1) / 2, players = m + m % 2;
+    cyclic_.resize(2, count);
+    round_robin_.resize(2, count);
+    int k = 0;
+    for (int p = 0; p < m - 1; ++p)
+      for (int q = p + 1; q < m; ++q, ++k) {
+        cyclic_(0, k) = p;
+        cyclic_(1, k) = q;
+      }
+    k = 0;
+    for (int round = 0; round < players - 1; ++round)
+      for (int i = 0; i < players / 2; ++i) {
+        const int a = i == 0 ? players - 1 : (round + i) % (players - 1);
+        const int b = (round + players - 1 - i) % (players - 1);
+        if (a >= m || b >= m) continue;  // the bye
+        round_robin_(0, k) = std::min(a, b);
+        round_robin_(1, k) = std::max(a, b);
+        ++k;
+      }
+  }
+
+  static constexpr int kMaxPairs = MaxRows == Eigen::Dynamic ? Eigen::Dynamic : std::max(1, MaxRows * (MaxRows - 1) / 2);
+  using PairList = Eigen::Matrix<int, 2, Eigen::Dynamic, 0, 2, kMaxPairs>;
+
   Matrix columns_, v_;
   Vector sigma_, norms_;
+  PairList cyclic_, round_robin_;
   bool have_previous_ = false;
 };
 

@@ -3,8 +3,12 @@
 // upper-triangular square-root factor R (RᵀR = L) with Givens rotations, and at the base the SVD of
 // the unit-scaled R̃ = R S⁻¹ gives σ̃ = √λ̃ with full relative accuracy, down to λ̃/λ̃_max ≈ 1e-30 where
 // an SVD of L itself fails below ≈ 1e-16. Rank, lost combinations and the minimum-norm solve come from
-// it. The SVD is our one-sided Jacobi (one_sided_jacobi_svd.hpp): a full decomposition on every call,
-// at about half the cost of Eigen's two-sided JacobiSVD on the same 6 × 6 factor.
+// it. The SVD is our one-sided Jacobi (one_sided_jacobi_svd.hpp): a full decomposition (Σ and V) on
+// every call, at about half the cost of Eigen's two-sided JacobiSVD on the same 6 × 6 factor. A call
+// of full rank is decomposed from the rows of R̃ (Jacobi on R̃ᵀ, whose rotated columns end as V Σ, so
+// that no rotation is accumulated: 12 % of an m = 6 call). A call that turns out singular or near
+// singular, or whose |det R̃| says it may be, is decomposed from the columns with V accumulated, so
+// that its lost combinations and its solve are bit for bit those of that one algorithm.
 //
 // setWarmStart(true) (off by default) starts each call's Jacobi sweeps from the previous call's right
 // singular vectors: in a control loop successive factors are close, and the sweeps converge in about
@@ -16,6 +20,7 @@
 // lost basis (near the stretched KUKA, bases that agreed to 1e-15 gave ν differing by 1e-6 relative).
 
 #include <cmath>
+#include <type_traits>
 
 #include "vereshchagin/policy/coupling_policy_base.hpp"
 #include "vereshchagin/policy/one_sided_jacobi_svd.hpp"
@@ -83,11 +88,16 @@ class Svd : public CouplingPolicyBase<Svd<ScalarT, MaxRowsT>, ScalarT, MaxRowsT>
       const Scalar inverse = Scalar(1) / this->scale_[j];
       for (int i = 0; i <= j; ++i) scaled_(i, j) = factor_(i, j) * inverse;
     }
-    const bool warm = warm_start_ && !last_singular_;
-    sweeps_ = warm ? svd_.computeWarm(scaled_, true) : svd_.compute(scaled_);
+    // AutoDiff scalars always decompose cold (one_sided_jacobi_svd.hpp), and the same way as without
+    // the warm start.
+    const bool warm = warm_start_ && !last_singular_ && std::is_arithmetic<Scalar>::value;
+    const bool from_rows = !warm && mayBeFullRank();
+    sweeps_ = warm ? svd_.computeWarm(scaled_, true) : from_rows ? svd_.computeFromRows(scaled_) : svd_.compute(scaled_);
     lambda_ = svd_.singularValues().cwiseAbs2();
     this->classify(lambda_);
-    if (warm && this->rank_ < m) {  // singular: cold after all (see the file comment)
+    // Singular after a warm start, or not plainly of full rank from the rows: cold after all, so that
+    // such a call is decomposed exactly as by a fresh solver (see the file comment).
+    if ((warm && this->rank_ < m) || (from_rows && this->status_ != CouplingStatus::FullRank)) {
       sweeps_ += svd_.compute(scaled_);
       lambda_ = svd_.singularValues().cwiseAbs2();
       this->classify(lambda_);
@@ -138,6 +148,20 @@ class Svd : public CouplingPolicyBase<Svd<ScalarT, MaxRowsT>, ScalarT, MaxRowsT>
     for (int i = 0; i < m; ++i) nu[i] /= this->scale_[i];
   }
   void reconstruct(Matrix& l) const { l.noalias() = factor_.transpose() * factor_; }
+
+  // Whether R̃ can be of full rank and well conditioned: its singular values multiply to |det R̃| =
+  // Π |R̃_jj|, and its unit columns make σ_max ≥ 1, so a task classified FullRank (every σ² ≥
+  // near_singular σ_max²) has Π R̃_jj² ≥ near_singular^m. Below that, the decomposition from the rows
+  // would be redone anyway. Underflow only makes the test pass (the bound) or fail (the product) when
+  // it should not, which costs time, never accuracy.
+  bool mayBeFullRank() const {
+    Scalar product(1), bound(1);
+    for (int j = 0; j < this->m_; ++j) {
+      product *= scaled_(j, j) * scaled_(j, j);
+      bound *= this->thresholds_.near_singular;
+    }
+    return !(product < bound);
+  }
 
   Matrix factor_, scaled_;
   Vector row_, lambda_, tmp_, scaled_rhs_;
