@@ -9,9 +9,12 @@
 // compute() starts from V = I. computeWarm() starts from the previous call's V instead (re-orthonormalised,
 // so rounding does not accumulate from call to call): when the matrix changed little, A V_prev is already
 // nearly column-orthogonal and Jacobi's quadratic convergence needs a few sweeps instead of six or seven.
-// Both stop on the same test, so both return an SVD of A to working precision; only the number of sweeps
-// depends on where they started.
-// Storage is sized in resize(m); compute() and computeWarm() allocate nothing and never throw.
+// computeFromRows() rotates the columns of Aᵀ instead, which end as V Σ: V without accumulating a rotation.
+// All three stop on the same test, so all return an SVD of A to working precision; only the number of
+// sweeps depends on where they started. compute() takes the pairs in cyclic order, the other two in
+// round-robin order (rounds of disjoint pairs, whose rotations can overlap in time).
+// Storage is sized in resize(m); compute(), computeWarm() and computeFromRows() allocate nothing and never
+// throw.
 
 #include <algorithm>
 #include <cmath>
