@@ -6,18 +6,20 @@
 // it. The SVD is our one-sided Jacobi (one_sided_jacobi_svd.hpp): a full decomposition (Σ and V) on
 // every call, at about half the cost of Eigen's two-sided JacobiSVD on the same 6 × 6 factor. A call
 // of full rank is decomposed from the rows of R̃ (Jacobi on R̃ᵀ, whose rotated columns end as V Σ, so
-// that no rotation is accumulated: 12 % of an m = 6 call). A call that turns out singular or near
-// singular, or whose |det R̃| says it may be, is decomposed from the columns with V accumulated, so
-// that its lost combinations and its solve are bit for bit those of that one algorithm.
+// that no rotation is accumulated), with its pairs in round-robin order: a quarter less time for an
+// m = 6 call on the KUKA (docs/benchmarks.md). A call that turns out singular or near singular, or
+// whose |det R̃| says it may be, is decomposed from the columns with V accumulated, so that its lost
+// combinations and its solve are bit for bit those of that one algorithm.
 //
 // setWarmStart(true) (off by default) starts each call's Jacobi sweeps from the previous call's right
 // singular vectors: in a control loop successive factors are close, and the sweeps converge in about
-// half as many steps. The stopping test is the same, so a full-rank result is the same to rounding (not
-// bit for bit, which is why it is opt-in: by default a reused solver is bit-identical to a fresh one).
-// A singular call is decomposed cold (again, if the warm attempt found it singular; directly, if the
-// previous call was singular too), so its lost combinations and projected solve are bit for bit a fresh
-// solver's: that solve works in the rows' own units, where L's conditioning amplifies rounding in the
-// lost basis (near the stretched KUKA, bases that agreed to 1e-15 gave ν differing by 1e-6 relative).
+// two thirds as many steps (3.9 against 6.1 on the KUKA trajectory). The stopping test is the same,
+// so a full-rank result is the same to rounding (not bit for bit, which is why it is opt-in: by default
+// a reused solver is bit-identical to a fresh one). A singular call is decomposed cold (again, if the
+// warm attempt found it singular; directly, if the previous call was singular too), so its lost
+// combinations and projected solve are bit for bit a fresh solver's: that solve works in the rows' own
+// units, where L's conditioning amplifies rounding in the lost basis (near the stretched KUKA, bases
+// that agreed to 1e-15 gave ν differing by 1e-6 relative).
 
 #include <cmath>
 #include <type_traits>
