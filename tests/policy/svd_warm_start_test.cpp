@@ -4,7 +4,8 @@
 // random jumps between regular, near-stretched and stretched poses — with identical ranks and status,
 // singular calls bit for bit, and far fewer Jacobi sweeps on the trajectory. compute() still allocates
 // nothing; a non-finite call does not poison the next; V does not drift from orthogonality over a long
-// run. (With AutoDiff scalars: svd_warm_start_autodiff_test.cpp.)
+// run. (With AutoDiff scalars: svd_warm_start_autodiff_test.cpp.) And which decomposition a cold call runs:
+// from the rows of R̃ when the task is of full rank, from its columns otherwise.
 //
 // Tolerances. Both solves are backward-stable SVDs of the same R̃ (every step an exact rotation, the
 // same stopping test), so they differ by rounding: the singular values by a few eps·σ_max, the solve
@@ -323,6 +324,40 @@ TEST(SvdWarmStart, WithoutAPreviousCallOrAfterForgettingItIsTheColdDecomposition
   ASSERT_TRUE(plain.compute(samples[2].q, samples[2].qd, samples[2].tau, Eigen::Vector3d(0, 0, -9.81), {}, task).ok());
   EXPECT_EQ(toggled.jointAccelerations(), plain.jointAccelerations());
   EXPECT_EQ(toggled.constraintForces(), plain.constraintForces());
+}
+
+// Which decomposition the cold policy ran (policy/svd.hpp): R̃ from its rows for a full-rank task, from
+// its columns (the original algorithm, bit for bit) for a near-singular or singular one. R̃ is rebuilt
+// exactly as the policy builds it, and each call's λ̃ must be the chosen decomposition's, bit for bit.
+TEST(SvdDecomposition, FullRankFromTheRowsNearSingularAndSingularFromTheColumns) {
+  const Model<double> model = test::kukaLwrFromUrdfOrBuilt();
+  const AccelerationConstraints<double> task = tipTask(model, 6);
+  Solver solver(model, 6);
+  int seen[3] = {0, 0, 0};
+  // Through the stretched pose q = 0 (sample 1000): regular, near-singular and singular calls.
+  for (const Sample& s : kukaTrajectory(700, 301)) {
+    ASSERT_TRUE(solver.compute(s.q, s.qd, s.tau, Eigen::Vector3d(0, 0, -9.81), {}, task).ok());
+    const Svd<double>& policy = solver.policy();
+    MatrixX<double> scaled = MatrixX<double>::Zero(6, 6);
+    for (int j = 0; j < 6; ++j) {
+      const double inverse = 1.0 / policy.scaling()[j];
+      for (int i = 0; i <= j; ++i) scaled(i, j) = policy.squareRootFactor()(i, j) * inverse;
+    }
+    const CouplingStatus status = policy.info();
+    detail::OneSidedJacobiSvd<double> reference;
+    reference.resize(6);
+    if (status == CouplingStatus::FullRank)
+      reference.computeFromRows(scaled);
+    else
+      reference.compute(scaled);
+    EXPECT_EQ(policy.scaledEigenvalues(), reference.singularValues().cwiseAbs2().eval())
+        << "status " << couplingStatusName(status) << ", q = " << s.q.transpose();
+    ++seen[static_cast<int>(status)];
+  }
+  EXPECT_GE(seen[0], 1) << "no full-rank call";
+  EXPECT_GE(seen[1], 1) << "no near-singular call";
+  EXPECT_GE(seen[2], 1) << "no singular call";
+  std::printf("full rank %d, near singular %d, singular %d calls\n", seen[0], seen[1], seen[2]);
 }
 
 }  // namespace
