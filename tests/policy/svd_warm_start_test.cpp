@@ -68,7 +68,7 @@ struct Worst {
   double sigma = 0, nu = 0, qdd = 0;
   int calls = 0, singular = 0;
   long cold_sweeps = 0, warm_sweeps = 0;
-  long identity_sweeps = 0;  // the warm start's own Jacobi (from the columns) started from V = I instead
+  long identity_sweeps = 0;  // the Jacobi from the columns (compute(), cyclic order) started from V = I
 };
 
 /// One state, solved by the warm solver (its history is whatever came before) and by a fresh cold one.
