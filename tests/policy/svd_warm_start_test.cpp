@@ -4,14 +4,15 @@
 // random jumps between regular, near-stretched and stretched poses — with identical ranks and status,
 // singular calls bit for bit, and far fewer Jacobi sweeps on the trajectory. compute() still allocates
 // nothing; a non-finite call does not poison the next; V does not drift from orthogonality over a long
-// run. (With AutoDiff scalars: svd_warm_start_autodiff_test.cpp.) And which decomposition a cold call runs:
+// run; a call whose R̃ is far from the previous one is decomposed cold, bit for bit a fresh solver's.
+// (With AutoDiff scalars: svd_warm_start_autodiff_test.cpp.) And which decomposition a cold call runs:
 // from the rows of R̃ when the task is of full rank, from its columns otherwise.
 //
 // Tolerances. Both solves are backward-stable SVDs of the same R̃ (every step an exact rotation, the
 // same stopping test), so they differ by rounding: the singular values by a few eps·σ_max, the solve
 // ν = S⁻¹ Ṽ Σ̃⁻² Ṽᵀ S⁻¹ r by a few eps·κ relative (κ = λ̃_max / λ̃_min of the kept part, the condition
 // of that solve), and q̈ by as much as ν moves it, through wᵢᵀν / Dᵢ at each of the n = 7 joints. The
-// bounds below are 64 eps (σ), 64 eps · κ (ν) and 7 · 64 eps · κ (q̈), a margin of 5 to 10 over the worst
+// bounds below are 64 eps (σ), 64 eps · κ (ν) and 7 · 64 eps · κ (q̈), a margin of 4 to 8 over the worst
 // seen (stated at each check). Singular calls are decomposed cold, and must be bit-identical.
 
 #include <algorithm>
@@ -121,9 +122,10 @@ void compareWithCold(Solver& warm, const Model<double>& model, const Sample& s, 
 }
 
 void expectWithinRounding(const Worst& w) {
-  EXPECT_LE(w.sigma, 64.0);    // worst seen: 10 (trajectory), 6 (jumps)
-  EXPECT_LE(w.nu, 64.0);       // worst seen: 5.4, 11
-  EXPECT_LE(w.qdd, 7 * 64.0);  // q̈_i gathers ν's rounding along the chain (7 joints); worst seen: 60, 88
+  // Worst seen on the trajectory (the random jumps are beyond the warm start's reach, so cold: 0).
+  EXPECT_LE(w.sigma, 64.0);    // worst seen: 8.5
+  EXPECT_LE(w.nu, 64.0);       // worst seen: 8.4
+  EXPECT_LE(w.qdd, 7 * 64.0);  // q̈_i gathers ν's rounding along the chain (7 joints); worst seen: 110
 }
 
 TEST(SvdWarmStart, OffByDefaultAndThenAReusedSolverIsBitIdenticalToAFreshOne) {
@@ -192,6 +194,9 @@ TEST(SvdWarmStart, StretchedPoseHasTheColdRankAndLostDirections) {
   EXPECT_EQ(warm.policy().info(), CouplingStatus::Singular);
 }
 
+// A random jump lies beyond Svd::kWarmStartReach, so these calls are decomposed cold, which must hold
+// through every kind of pose (before the reach, they were warm and agreed to rounding: worst 7.7 eps in
+// σ̃, 17 eps κ in ν, 87 in q̈).
 TEST(SvdWarmStart, RandomJumpsMatchColdToRounding) {
   const Model<double> model = test::kukaLwrFromUrdfOrBuilt();
   test::Random rng(1313);
@@ -224,6 +229,75 @@ TEST(SvdWarmStart, RandomJumpsMatchColdToRounding) {
     expectWithinRounding(worst);
     EXPECT_GE(worst.singular, 120);  // every stretched and twisted-stretched pose (and maybe a near one)
   }
+}
+
+/// R̃ = R S⁻¹ exactly as the policy forms it (upper triangle).
+MatrixX<double> scaledFactor(const Svd<double>& policy) {
+  const int m = policy.rows();
+  MatrixX<double> scaled = MatrixX<double>::Zero(m, m);
+  for (int j = 0; j < m; ++j) {
+    const double inverse = 1.0 / policy.scaling()[j];
+    for (int i = 0; i <= j; ++i) scaled(i, j) = policy.squareRootFactor()(i, j) * inverse;
+  }
+  return scaled;
+}
+
+// The warm start reaches only Svd::kWarmStartReach: a call whose R̃ is farther from the previous call's
+// is decomposed as by a fresh solver, bit for bit (the previous V would save no sweep there), and a
+// call within reach starts warm and takes fewer sweeps. Strides of 1, 40 and 160 ms through the
+// trajectory, and the random poses of the benchmarks' pool, give both kinds.
+TEST(SvdWarmStart, OnlyACallWithinReachStartsWarmAFartherOneIsColdBitForBit) {
+  const Model<double> model = test::kukaLwrFromUrdfOrBuilt();
+  const AccelerationConstraints<double> task = tipTask(model, 6);
+  const Eigen::Vector3d g(0, 0, -9.81);
+  const std::vector<Sample> trajectory = kukaTrajectory(0, 2000);
+  std::vector<Sample> samples;
+  for (int k = 0; k < 2000; k += 160) samples.push_back(trajectory[k]);
+  for (int k = 100; k < 900; k += 40) samples.push_back(trajectory[k]);
+  for (int k = 1100; k < 1200; ++k) samples.push_back(trajectory[k]);
+  test::Random rng(77);
+  for (int k = 0; k < 40; ++k) {
+    Sample s{Eigen::VectorXd(7), Eigen::VectorXd(7), Eigen::VectorXd(7)};
+    for (int j = 0; j < 7; ++j) {
+      s.q[j] = rng.uniform(-2.0, 2.0);
+      s.qd[j] = rng.uniform();
+      s.tau[j] = rng.uniform(-5.0, 5.0);
+    }
+    samples.push_back(s);
+  }
+  Solver warm(model, 6);
+  warm.policy().setWarmStart(true);
+  MatrixX<double> previous;
+  bool previous_singular = true;
+  int far = 0, near = 0;
+  long near_warm_sweeps = 0, near_cold_sweeps = 0;
+  for (const Sample& s : samples) {
+    Solver cold(model, 6);
+    ASSERT_TRUE(warm.compute(s.q, s.qd, s.tau, g, {}, task).ok());
+    ASSERT_TRUE(cold.compute(s.q, s.qd, s.tau, g, {}, task).ok());
+    const MatrixX<double> scaled = scaledFactor(cold.policy());
+    const double distance = previous.size() == 0 ? 1e300 : (scaled - previous).norm();
+    const bool from_a_regular_call = !previous_singular;
+    previous = scaled;
+    previous_singular = cold.policy().rank() < 6;
+    ASSERT_GT(std::abs(distance - Svd<double>::kWarmStartReach), 1e-9);  // no call on the edge of the reach
+    if (distance > Svd<double>::kWarmStartReach) {
+      ++far;
+      EXPECT_EQ(warm.policy().sweeps(), cold.policy().sweeps()) << "distance " << distance;
+      EXPECT_EQ(warm.policy().scaledEigenvalues(), cold.policy().scaledEigenvalues());
+      EXPECT_EQ(warm.constraintForces(), cold.constraintForces());
+      EXPECT_EQ(warm.jointAccelerations(), cold.jointAccelerations());
+    } else if (from_a_regular_call && cold.policy().rank() == 6) {
+      ++near;
+      near_warm_sweeps += warm.policy().sweeps();
+      near_cold_sweeps += cold.policy().sweeps();
+    }
+  }
+  std::printf("%d calls farther than the reach, %d within it: sweeps per call there warm %.2f, cold %.2f\n", far, near,
+              double(near_warm_sweeps) / near, double(near_cold_sweeps) / near);
+  EXPECT_GE(far, 50);  // the strides of 160 and 40 ms and every random pose
+  EXPECT_GE(near, 80);
+  EXPECT_GE(double(near_cold_sweeps - near_warm_sweeps) / near, 1.0);
 }
 
 TEST(SvdWarmStart, ComputeAllocatesNothing) {

@@ -87,6 +87,8 @@ class OneSidedJacobiSvd {
 
   /// Forgets the previous V: the next computeWarm() starts from V = I, exactly as compute().
   void forgetPrevious() { have_previous_ = false; }
+  /// Whether there is a previous V to start from: the last decomposition converged with an orthonormal V.
+  bool hasPrevious() const { return have_previous_; }
 
   /// σ, descending.
   const Vector& singularValues() const { return sigma_; }

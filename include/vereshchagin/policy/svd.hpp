@@ -15,11 +15,13 @@
 // singular vectors: in a control loop successive factors are close, and the sweeps converge in about
 // two thirds as many steps (3.9 against 6.1 on the KUKA trajectory). The stopping test is the same,
 // so a full-rank result is the same to rounding (not bit for bit, which is why it is opt-in: by default
-// a reused solver is bit-identical to a fresh one). A singular call is decomposed cold (again, if the
-// warm attempt found it singular; directly, if the previous call was singular too), so its lost
-// combinations and projected solve are bit for bit a fresh solver's: that solve works in the rows' own
-// units, where L's conditioning amplifies rounding in the lost basis (near the stretched KUKA, bases
-// that agreed to 1e-15 gave ν differing by 1e-6 relative).
+// a reused solver is bit-identical to a fresh one). Only a call whose R̃ lies within kWarmStartReach
+// of the previous one (Frobenius norm; R̃ has unit columns) starts warm: from farther, the previous V
+// saves no sweep, and the call is decomposed exactly as by a fresh solver. A singular call is
+// decomposed cold (again, if the warm attempt found it singular; directly, if the previous call was
+// singular too), so its lost combinations and projected solve are bit for bit a fresh solver's: that
+// solve works in the rows' own units, where L's conditioning amplifies rounding in the lost basis (near
+// the stretched KUKA, bases that agreed to 1e-15 gave ν differing by 1e-6 relative).
 
 #include <cmath>
 #include <type_traits>
@@ -40,11 +42,17 @@ class Svd : public CouplingPolicyBase<Svd<ScalarT, MaxRowsT>, ScalarT, MaxRowsT>
   using typename Base::TermVector;
   using typename Base::Vector;
   static constexpr bool kKeepsDenseL = false;
+  /// How far (‖R̃ − R̃_prev‖_F) a warm start reaches. On the KUKA at m = 6, the warm sweeps grow with
+  /// the distance: 3.9 below 0.01 (every call of the 1 kHz trajectory is below 0.03), 4.3 at 0.06–0.1,
+  /// 4.5 at 0.1–0.15 and 5.2–5.4 from 0.3 on, against 5.4 cold, and a warm sweep costs more (V is
+  /// accumulated, and R̃ V_prev formed first).
+  static constexpr double kWarmStartReach = 0.1;
 
   void resize(int m) {
     this->resizeBase(m);
     factor_.setZero(m, m);
     scaled_.setZero(m, m);
+    previous_scaled_.setZero(m, m);
     row_.setZero(m);
     svd_.resize(m);
     last_singular_ = false;
@@ -85,14 +93,10 @@ class Svd : public CouplingPolicyBase<Svd<ScalarT, MaxRowsT>, ScalarT, MaxRowsT>
     this->matchSharedDerivatives();
     matchDerivativeSizes(factor_, this->like_);
     this->computeScaling();
-    // R̃ = R S⁻¹, upper triangle only (the lower one stays zero from resize()).
-    for (int j = 0; j < m; ++j) {
-      const Scalar inverse = Scalar(1) / this->scale_[j];
-      for (int i = 0; i <= j; ++i) scaled_(i, j) = factor_(i, j) * inverse;
-    }
     // AutoDiff scalars always decompose cold (one_sided_jacobi_svd.hpp), and the same way as without
     // the warm start.
-    const bool warm = warm_start_ && !last_singular_ && std::is_arithmetic<Scalar>::value;
+    const bool near = formScaledFactor(warm_start_ && std::is_arithmetic<Scalar>::value);
+    const bool warm = near && !last_singular_ && svd_.hasPrevious();
     const bool from_rows = !warm && mayBeFullRank();
     sweeps_ = warm ? svd_.computeWarm(scaled_, true) : from_rows ? svd_.computeFromRows(scaled_) : svd_.compute(scaled_);
     lambda_ = svd_.singularValues().cwiseAbs2();
@@ -118,8 +122,9 @@ class Svd : public CouplingPolicyBase<Svd<ScalarT, MaxRowsT>, ScalarT, MaxRowsT>
   /// The square-root factor R (upper triangular, RᵀR = L).
   const Matrix& squareRootFactor() const { return factor_; }
 
-  /// Warm start (see the file comment): on, each compute() starts from the previous one's right singular
-  /// vectors. Either way the previous vectors are forgotten, so the next call starts from V = I.
+  /// Warm start (see the file comment): on, each compute() whose R̃ lies within kWarmStartReach of the
+  /// previous call's starts from that call's right singular vectors. Either way the previous call is
+  /// forgotten, so the next one is decomposed cold.
   void setWarmStart(bool on) {
     warm_start_ = on;
     last_singular_ = false;
@@ -151,6 +156,30 @@ class Svd : public CouplingPolicyBase<Svd<ScalarT, MaxRowsT>, ScalarT, MaxRowsT>
   }
   void reconstruct(Matrix& l) const { l.noalias() = factor_.transpose() * factor_; }
 
+  // R̃ = R S⁻¹, upper triangle only (the lower one stays zero from resize()). With `track` (the warm
+  // start on), the same pass keeps R̃ for the next call and returns whether it lies within
+  // kWarmStartReach of the previous call's; otherwise false.
+  bool formScaledFactor(bool track) {
+    Scalar moved_squared(0);
+    for (int j = 0; j < this->m_; ++j) {
+      const Scalar inverse = Scalar(1) / this->scale_[j];
+      const Scalar* factor = &factor_(0, j);
+      Scalar* scaled = &scaled_(0, j);
+      Scalar* previous = &previous_scaled_(0, j);
+      if (!track) {
+        for (int i = 0; i <= j; ++i) scaled[i] = factor[i] * inverse;
+        continue;
+      }
+      for (int i = 0; i <= j; ++i) {
+        scaled[i] = factor[i] * inverse;
+        const Scalar d = scaled[i] - previous[i];
+        moved_squared += d * d;
+        previous[i] = scaled[i];
+      }
+    }
+    return track && moved_squared <= Scalar(kWarmStartReach * kWarmStartReach);
+  }
+
   // Whether R̃ can be of full rank and well conditioned: its singular values multiply to |det R̃| =
   // Π |R̃_jj|, and its unit columns make σ_max ≥ 1, so a task classified FullRank (every σ² ≥
   // near_singular σ_max²) has Π R̃_jj² ≥ near_singular^m. Below that, the decomposition from the rows
@@ -166,6 +195,7 @@ class Svd : public CouplingPolicyBase<Svd<ScalarT, MaxRowsT>, ScalarT, MaxRowsT>
   }
 
   Matrix factor_, scaled_;
+  Matrix previous_scaled_;  // R̃ of the previous call with the warm start on (formScaledFactor)
   Vector row_, lambda_, tmp_, scaled_rhs_;
   detail::OneSidedJacobiSvd<Scalar, MaxRowsT> svd_;
   bool warm_start_ = false;
