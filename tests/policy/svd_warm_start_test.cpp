@@ -121,6 +121,17 @@ void compareWithCold(Solver& warm, const Model<double>& model, const Sample& s, 
   }
 }
 
+/// A random state: q ∈ [−2, 2), q̇ ∈ [−1, 1), τ ∈ [−5, 5).
+Sample randomPose(test::Random& rng) {
+  Sample s{Eigen::VectorXd(7), Eigen::VectorXd(7), Eigen::VectorXd(7)};
+  for (int j = 0; j < 7; ++j) {
+    s.q[j] = rng.uniform(-2.0, 2.0);
+    s.qd[j] = rng.uniform();
+    s.tau[j] = rng.uniform(-5.0, 5.0);
+  }
+  return s;
+}
+
 void expectWithinRounding(const Worst& w) {
   // Worst seen on the trajectory (the random jumps are beyond the warm start's reach, so cold: 0).
   EXPECT_LE(w.sigma, 64.0);    // worst seen: 8.5
@@ -207,12 +218,7 @@ TEST(SvdWarmStart, RandomJumpsMatchColdToRounding) {
     warm.policy().setWarmStart(true);
     Worst worst;
     for (int k = 0; k < 300; ++k) {
-      Sample s{Eigen::VectorXd(7), Eigen::VectorXd(7), Eigen::VectorXd(7)};
-      for (int j = 0; j < 7; ++j) {
-        s.q[j] = rng.uniform(-2.0, 2.0);
-        s.qd[j] = rng.uniform();
-        s.tau[j] = rng.uniform(-5.0, 5.0);
-      }
+      Sample s = randomPose(rng);
       const int kind = k % 5;  // regular, regular, near-stretched (bending joints ~1e-4), stretched, a twisted stretch
       if (kind == 2)
         for (int j : {1, 3, 5}) s.q[j] *= 1e-4;
@@ -256,15 +262,7 @@ TEST(SvdWarmStart, OnlyACallWithinReachStartsWarmAFartherOneIsColdBitForBit) {
   for (int k = 100; k < 900; k += 40) samples.push_back(trajectory[k]);
   for (int k = 1100; k < 1200; ++k) samples.push_back(trajectory[k]);
   test::Random rng(77);
-  for (int k = 0; k < 40; ++k) {
-    Sample s{Eigen::VectorXd(7), Eigen::VectorXd(7), Eigen::VectorXd(7)};
-    for (int j = 0; j < 7; ++j) {
-      s.q[j] = rng.uniform(-2.0, 2.0);
-      s.qd[j] = rng.uniform();
-      s.tau[j] = rng.uniform(-5.0, 5.0);
-    }
-    samples.push_back(s);
-  }
+  for (int k = 0; k < 40; ++k) samples.push_back(randomPose(rng));
   Solver warm(model, 6);
   warm.policy().setWarmStart(true);
   MatrixX<double> previous;
@@ -291,6 +289,12 @@ TEST(SvdWarmStart, OnlyACallWithinReachStartsWarmAFartherOneIsColdBitForBit) {
       ++near;
       near_warm_sweeps += warm.policy().sweeps();
       near_cold_sweeps += cold.policy().sweeps();
+      // Warm, and the same to rounding (the bound of expectWithinRounding for ν).
+      const Eigen::VectorXd& lc = cold.policy().scaledEigenvalues();
+      const Eigen::VectorXd& nc = cold.constraintForces();
+      EXPECT_EQ(warm.policy().info(), cold.policy().info());
+      EXPECT_LE((warm.constraintForces() - nc).cwiseAbs().maxCoeff(),
+                64 * kEps * (lc[0] / lc[5]) * std::max(1.0, nc.cwiseAbs().maxCoeff()));
     }
   }
   std::printf("%d calls farther than the reach, %d within it: sweeps per call there warm %.2f, cold %.2f\n", far, near,
