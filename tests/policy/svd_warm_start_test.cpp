@@ -250,8 +250,8 @@ MatrixX<double> scaledFactor(const Svd<double>& policy) {
 
 // The warm start reaches only Svd::kWarmStartReach: a call whose R̃ is farther from the previous call's
 // is decomposed as by a fresh solver, bit for bit (the previous V would save no sweep there), and a
-// call within reach starts warm and takes fewer sweeps. Strides of 1, 40 and 160 ms through the
-// trajectory, and the random poses of the benchmarks' pool, give both kinds.
+// call within reach starts warm, agrees with the cold solve to rounding and takes fewer sweeps.
+// Steps of 1, 40 and 160 ms along the trajectory, and random poses, give both kinds.
 TEST(SvdWarmStart, OnlyACallWithinReachStartsWarmAFartherOneIsColdBitForBit) {
   const Model<double> model = test::kukaLwrFromUrdfOrBuilt();
   const AccelerationConstraints<double> task = tipTask(model, 6);
