@@ -416,11 +416,7 @@ TEST(SvdDecomposition, FullRankFromTheRowsNearSingularAndSingularFromTheColumns)
   for (const Sample& s : kukaTrajectory(700, 301)) {
     ASSERT_TRUE(solver.compute(s.q, s.qd, s.tau, Eigen::Vector3d(0, 0, -9.81), {}, task).ok());
     const Svd<double>& policy = solver.policy();
-    MatrixX<double> scaled = MatrixX<double>::Zero(6, 6);
-    for (int j = 0; j < 6; ++j) {
-      const double inverse = 1.0 / policy.scaling()[j];
-      for (int i = 0; i <= j; ++i) scaled(i, j) = policy.squareRootFactor()(i, j) * inverse;
-    }
+    const MatrixX<double> scaled = scaledFactor(policy);
     const CouplingStatus status = policy.info();
     detail::OneSidedJacobiSvd<double> reference;
     reference.resize(6);

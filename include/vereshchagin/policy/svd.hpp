@@ -158,7 +158,8 @@ class Svd : public CouplingPolicyBase<Svd<ScalarT, MaxRowsT>, ScalarT, MaxRowsT>
 
   // R̃ = R S⁻¹, upper triangle only (the lower one stays zero from resize()). With `track` (the warm
   // start on), the same pass keeps R̃ for the next call and returns whether it lies within
-  // kWarmStartReach of the previous call's; otherwise false.
+  // kWarmStartReach of the previous call's; otherwise false. (Two loops: a test per entry cost the
+  // cold path 50 instructions a call.)
   bool formScaledFactor(bool track) {
     Scalar moved_squared(0);
     for (int j = 0; j < this->m_; ++j) {
