@@ -212,12 +212,38 @@ class OneSidedJacobiSvd {
   // Two distinct columns never overlap: saying so (__restrict) spares the compiler the run-time overlap
   // check it ran before every rotation. clang also unrolled the vectorised loop twice, which on columns
   // of a few rows costs more in set-up and remainder than it saves (callgrind), hence the pragma.
+  // Long columns take four rows per iteration: the one-row loop's speed there moved by 28 % with where
+  // the compiler happened to place it (n = m = 500), the four-row one's did not; on short columns
+  // (m ≤ 6) the four-row loop and its remainder cost more than they save. Every entry is computed by the
+  // same two expressions either way.
   static void rotateColumns(Scalar* __restrict xp, Scalar* __restrict xq, Eigen::Index n, const Scalar c,
                             const Scalar s) {
+    if (n >= kFourRowsFrom) return rotateLongColumns(xp, xq, n, c, s);
 #if defined(__clang__)
 #pragma clang loop unroll(disable)
 #endif
     for (Eigen::Index i = 0; i < n; ++i) {
+      const Scalar a = xp[i], b = xq[i];
+      xp[i] = c * a - s * b;
+      xq[i] = s * a + c * b;
+    }
+  }
+  static void rotateLongColumns(Scalar* __restrict xp, Scalar* __restrict xq, Eigen::Index n, const Scalar c,
+                                const Scalar s) {
+    Eigen::Index i = 0;
+    for (; i + 4 <= n; i += 4) {
+      const Scalar a0 = xp[i], a1 = xp[i + 1], a2 = xp[i + 2], a3 = xp[i + 3];
+      const Scalar b0 = xq[i], b1 = xq[i + 1], b2 = xq[i + 2], b3 = xq[i + 3];
+      xp[i] = c * a0 - s * b0;
+      xp[i + 1] = c * a1 - s * b1;
+      xp[i + 2] = c * a2 - s * b2;
+      xp[i + 3] = c * a3 - s * b3;
+      xq[i] = s * a0 + c * b0;
+      xq[i + 1] = s * a1 + c * b1;
+      xq[i + 2] = s * a2 + c * b2;
+      xq[i + 3] = s * a3 + c * b3;
+    }
+    for (; i < n; ++i) {
       const Scalar a = xp[i], b = xq[i];
       xp[i] = c * a - s * b;
       xq[i] = s * a + c * b;
@@ -248,6 +274,7 @@ class OneSidedJacobiSvd {
       }
   }
 
+  static constexpr Eigen::Index kFourRowsFrom = 16;  // rows; see rotateColumns
   static constexpr int kMaxPairs = MaxRows == Eigen::Dynamic ? Eigen::Dynamic : std::max(1, MaxRows * (MaxRows - 1) / 2);
   using PairList = Eigen::Matrix<int, 2, Eigen::Dynamic, 0, 2, kMaxPairs>;
 
