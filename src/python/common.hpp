@@ -166,6 +166,10 @@ class SolverBase {
   virtual SingularityReport<double> report(const AccelerationConstraints<double>& constraints) const = 0;
   virtual CouplingThresholds<double> thresholds() const = 0;
   virtual int rows() const = 0;
+  /// Svd's warm start (policy/svd.hpp); a policy without one has it off.
+  virtual bool hasWarmStart() const = 0;
+  virtual void setWarmStart(bool on) = 0;  ///< only where hasWarmStart()
+  virtual bool warmStart() const = 0;
 };
 
 /// One of the precompiled HybridDynamics<double, Policy> (solver_policies.cpp).

@@ -1,7 +1,9 @@
 // vereshchagin.HybridDynamics: solve (one state, the GIL held: a solve takes microseconds and
 // releasing the GIL would cost a good part of one), singularity_report (the command-line program's
 // JSON `singularity` block as plain Python objects), solve_batch (N states, the GIL released, split
-// over threads with one solver each), and the C++ timing loops of benchmarks/python.
+// over threads with one solver each), and the C++ timing loops of benchmarks/python. warm_start is
+// Svd's, for solve only: solve_batch's solvers stay cold, so that its result does not depend on how
+// the states are split.
 
 #include <algorithm>
 #include <chrono>
@@ -96,13 +98,21 @@ py::array view(py::handle self, const Result& r, int offset, py::ssize_t rows, p
 }
 
 struct PySolver {
-  PySolver(ModelPtr m, int rows_, PolicyKind p, const CouplingThresholds<double>& t) : model(std::move(m)), policy(p) {
+  PySolver(ModelPtr m, int rows_, PolicyKind p, const CouplingThresholds<double>& t, bool warm_start = false)
+      : model(std::move(m)), policy(p) {
     try {
       solver = makeSolver(p, model->model, rows_, t);
     } catch (const ModelError& e) {
       throwValue(std::string("rows: ") + e.what());
     }
     zeros = VectorX<double>::Zero(model->model.dof());
+    setWarmStart(warm_start);
+  }
+
+  void setWarmStart(bool on) {
+    if (on && !solver->hasWarmStart())
+      throwValue(std::string("warm_start: only policy 'svd' starts warm (this solver's policy is '") + policyName(policy) + "')");
+    if (solver->hasWarmStart()) solver->setWarmStart(on);
   }
 
   ModelPtr model;
@@ -450,15 +460,19 @@ void bindSolver(py::module_& m) {
   const CouplingThresholds<double> defaults;
   py::class_<PySolver>(m, "HybridDynamics",
                        "The Popov-Vereshchagin hybrid-dynamics solver for `model` with exactly `rows` constraint rows.")
-      .def(py::init([](ModelPtr model, int rows, const std::string& policy, double lost, double near_singular, bool damped) {
+      .def(py::init([](ModelPtr model, int rows, const std::string& policy, double lost, double near_singular, bool damped,
+                       bool warm_start) {
              if (!model) throw py::type_error("model: expected a vereshchagin.Model, got None");
              return std::make_unique<PySolver>(std::move(model), rows, policyFromName(policy),
-                                               thresholdsArg(lost, near_singular, damped));
+                                               thresholdsArg(lost, near_singular, damped), warm_start);
            }),
            py::arg("model"), py::arg("rows"), py::kw_only(), py::arg("policy") = "svd", py::arg("lost") = defaults.lost,
            py::arg("near_singular") = defaults.near_singular, py::arg("damped") = defaults.damped,
+           py::arg("warm_start") = false,
            "policy: 'svd', 'ldlt' or 'rrqr' (the precompiled coupling policies); lost and near_singular: the relative "
-           "thresholds on the unit-scaled coupling matrix; damped: damped least squares instead of exact enforcement.")
+           "thresholds on the unit-scaled coupling matrix; damped: damped least squares instead of exact enforcement; "
+           "warm_start (svd only): each solve starts its SVD from the previous solve's (the same result to rounding, "
+           "fewer sweeps along a trajectory).")
       .def("solve", &solve, py::arg("q"), py::arg("qd"), py::arg("tau"), py::arg("gravity") = default_gravity,
            py::arg("constraints") = py::list(), py::arg("wrenches") = py::none(),
            "Solves one instant (qd, tau: None for zeros). Raises ValueError/KeyError naming the bad input.")
@@ -471,6 +485,10 @@ void bindSolver(py::module_& m) {
       .def_property_readonly("model", [](const PySolver& s) { return s.model; })
       .def_property_readonly("rows", [](const PySolver& s) { return s.solver->rows(); })
       .def_property_readonly("policy", [](const PySolver& s) { return policyName(s.policy); })
+      .def_property(
+          "warm_start", [](const PySolver& s) { return s.solver->warmStart(); },
+          [](PySolver& s, bool on) { s.setWarmStart(on); },
+          "Svd's warm start (policy 'svd' only). Setting it, on or off, forgets the previous solve.")
       .def_property_readonly("thresholds",
                              [](const PySolver& s) {
                                const CouplingThresholds<double> t = s.solver->thresholds();
@@ -482,18 +500,21 @@ void bindSolver(py::module_& m) {
                              })
       .def("__repr__",
            [](const PySolver& s) {
-             return "<vereshchagin.HybridDynamics " + std::string(policyName(s.policy)) + ", " +
-                    std::to_string(s.solver->rows()) + " rows, " + std::to_string(s.model->model.dof()) + " dof>";
+             return "<vereshchagin.HybridDynamics " + std::string(policyName(s.policy)) +
+                    (s.solver->warmStart() ? " (warm start)" : "") + ", " + std::to_string(s.solver->rows()) + " rows, " +
+                    std::to_string(s.model->model.dof()) + " dof>";
            })
       .def(py::pickle(
           [](const PySolver& s) {
             const CouplingThresholds<double> t = s.solver->thresholds();
-            return py::make_tuple(s.model, s.solver->rows(), policyName(s.policy), t.lost, t.near_singular, t.damped);
+            return py::make_tuple(s.model, s.solver->rows(), policyName(s.policy), t.lost, t.near_singular, t.damped,
+                                  s.solver->warmStart());
           },
-          [](const py::tuple& t) {
-            if (t.size() != 6) throwValue("HybridDynamics pickle: expected 6 fields");
+          [](const py::tuple& t) {  // 6 fields: pickled before the warm start was exposed
+            if (t.size() != 6 && t.size() != 7) throwValue("HybridDynamics pickle: expected 6 or 7 fields");
             return std::make_unique<PySolver>(t[0].cast<ModelPtr>(), t[1].cast<int>(), policyFromName(t[2].cast<std::string>()),
-                                              thresholdsArg(t[3].cast<double>(), t[4].cast<double>(), t[5].cast<bool>()));
+                                              thresholdsArg(t[3].cast<double>(), t[4].cast<double>(), t[5].cast<bool>()),
+                                              t.size() == 7 && t[6].cast<bool>());
           }));
 
   py::module_ bench = m.def_submodule("_benchmark", "C++ reference loops for benchmarks/python (not API).");

@@ -2,6 +2,8 @@
 // "rrqr") picks one of these compile-time instantiations by its string. The virtual call costs a few
 // nanoseconds against a solve of microseconds.
 
+#include <type_traits>
+
 #include "common.hpp"
 
 namespace vereshchagin::python {
@@ -44,8 +46,17 @@ class SolverImpl final : public SolverBase {
   }
   CouplingThresholds<double> thresholds() const override { return solver_.policy().thresholds(); }
   int rows() const override { return solver_.constraintRows(); }
+  bool hasWarmStart() const override { return kHasWarmStart; }
+  void setWarmStart(bool on) override {
+    if constexpr (kHasWarmStart) solver_.policy().setWarmStart(on);
+  }
+  bool warmStart() const override {
+    if constexpr (kHasWarmStart) return solver_.policy().warmStart();
+    return false;
+  }
 
  private:
+  static constexpr bool kHasWarmStart = std::is_same_v<Policy, Svd<double>>;
   HybridDynamics<double, Policy> solver_;
 };
 

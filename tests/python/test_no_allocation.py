@@ -47,3 +47,16 @@ def test_solve_and_batch_do_not_allocate_in_compute(kuka, torso, policy):
     tree.solve(Q9[0], QD9[0], TAU9[0], GRAVITY, tree_constraints, wrenches=[vs.Wrench("head", "link", np.ones(6))])
     assert debug.compute_calls() == 3 + 200 + 50 + 1  # every compute was measured
     assert debug.compute_allocations() == 0
+
+
+def test_warm_start_does_not_allocate_in_compute(kuka):
+    constraints = [hold_still(rows=6)]
+    solver = vs.HybridDynamics(kuka, 6, warm_start=True)
+    debug.reset()
+    for k in range(50):  # near calls start warm, the jump to the stretched pose and back cold
+        q = REGULAR_Q + 1e-3 * k if k != 25 else np.zeros(7)
+        solver.solve(q, REGULAR_Q, REGULAR_Q, GRAVITY, constraints)
+    solver.warm_start = False
+    solver.solve(REGULAR_Q, REGULAR_Q, REGULAR_Q, GRAVITY, constraints)
+    assert debug.compute_calls() == 51
+    assert debug.compute_allocations() == 0
