@@ -19,17 +19,40 @@ namespace vereshchagin {
 
 namespace detail {
 
+// The small-angle branches below are chosen by testing θ² (s² in quaternionLog), and sqrt is never
+// taken of 0: for Scalar = AutoDiffScalar its derivative there is 0·∞ = NaN. In double, θ² < 1e-8 ⟺
+// sqrt(θ²) < 1e-4 and s² < 1e-16 ⟺ sqrt(s²) < 1e-8 hold exactly (each literal is the smallest double
+// whose rounded square root reaches the threshold), and each branch does the arithmetic it did when θ
+// was tested, so double results are unchanged bit for bit. if/else rather than `c ? a : b`: under
+// AutoDiff the two sides are different expression types.
+
 /// The quaternion (w, x, y, z) of a rotation by the vector φ (angle |φ| about φ / |φ|).
 template <typename Scalar>
 Eigen::Matrix<Scalar, 4, 1> quaternionExp(const Vector3<Scalar>& phi) {
   using std::cos;
   using std::sin;
   using std::sqrt;
-  const Scalar theta = sqrt(phi.squaredNorm());
-  // sin(θ/2)/θ, with its Taylor series near 0 (relative error below 1e-16 for θ < 1e-4).
-  const Scalar half_sinc = theta < Scalar(1e-4) ? Scalar(0.5) - theta * theta / Scalar(48) : sin(theta / 2) / theta;
+  const Scalar t2 = phi.squaredNorm();
+  Scalar w, half_sinc;  // cos(θ/2) and sin(θ/2)/θ
+  if (t2 < Scalar(1e-8)) {
+    // θ < 1e-4: sin(θ/2)/θ by its Taylor series (relative error below 1e-16). θ = 0 apart, without
+    // sqrt: the series in θ², exactly 1 and 0.5 in double as below; the θ² terms give both AutoDiff
+    // derivatives (zero) of φ's size, which quaternionProduct needs.
+    if (t2 == Scalar(0)) {
+      w = Scalar(1) - t2 / Scalar(8);
+      half_sinc = Scalar(0.5) - t2 / Scalar(48);
+    } else {
+      const Scalar theta = sqrt(t2);
+      w = cos(theta / 2);
+      half_sinc = Scalar(0.5) - theta * theta / Scalar(48);
+    }
+  } else {
+    const Scalar theta = sqrt(t2);
+    w = cos(theta / 2);
+    half_sinc = sin(theta / 2) / theta;
+  }
   Eigen::Matrix<Scalar, 4, 1> q;
-  q << cos(theta / 2), half_sinc * phi;
+  q << w, half_sinc * phi;
   return q;
 }
 
@@ -40,10 +63,16 @@ Vector3<Scalar> quaternionLog(Eigen::Matrix<Scalar, 4, 1> q) {
   using std::sqrt;
   if (q[0] < Scalar(0)) q = -q;
   const Vector3<Scalar> xyz = q.template tail<3>();
-  const Scalar s = sqrt(xyz.squaredNorm());
-  const Scalar theta = 2 * atan2(s, q[0]);
-  // θ / sin(θ/2) → 2 (1 + θ²/24) near 0.
-  const Scalar scale = s < Scalar(1e-8) ? Scalar(2) / q[0] : theta / s;
+  const Scalar s2 = xyz.squaredNorm();
+  // θ / sin(θ/2), with s = sin(θ/2) = |xyz|; → 2 (1 + θ²/24) near 0, here 2 / cos(θ/2) for s < 1e-8.
+  Scalar scale;
+  if (s2 < Scalar(1e-16)) {
+    scale = Scalar(2) / q[0];
+  } else {
+    const Scalar s = sqrt(s2);
+    const Scalar theta = 2 * atan2(s, q[0]);
+    scale = theta / s;
+  }
   return scale * xyz;
 }
 
@@ -56,6 +85,10 @@ Eigen::Matrix<Scalar, 4, 1> quaternionProduct(const Eigen::Matrix<Scalar, 4, 1>&
   return r;
 }
 
+// In the series, 1/6 and 1/12 are written Scalar(1.0 / 6) rather than Scalar(1) / Scalar(6) (the same
+// double): under AutoDiff a quotient of two constants is an expression with an empty derivative vector,
+// which cannot be added to one with derivatives (Eigen asserts aLhs.rows() == aRhs.rows()).
+
 /// V(φ) = 1 + (1 − cos θ)/θ² [φ]× + (θ − sin θ)/θ³ [φ]×²: the exponential of the twist (ρ, φ) is
 /// (exp[φ]×, V(φ) ρ).
 template <typename Scalar>
@@ -63,10 +96,16 @@ Matrix3<Scalar> se3LeftJacobian(const Vector3<Scalar>& phi) {
   using std::cos;
   using std::sin;
   using std::sqrt;
-  const Scalar t2 = phi.squaredNorm(), t = sqrt(t2);
-  const bool small = t < Scalar(1e-4);
-  const Scalar a = small ? Scalar(0.5) - t2 / Scalar(24) : (Scalar(1) - cos(t)) / t2;
-  const Scalar b = small ? Scalar(1) / Scalar(6) - t2 / Scalar(120) : (t - sin(t)) / (t2 * t);
+  const Scalar t2 = phi.squaredNorm();
+  Scalar a, b;
+  if (t2 < Scalar(1e-8)) {  // θ < 1e-4
+    a = Scalar(0.5) - t2 / Scalar(24);
+    b = Scalar(1.0 / 6) - t2 / Scalar(120);
+  } else {
+    const Scalar t = sqrt(t2);
+    a = (Scalar(1) - cos(t)) / t2;
+    b = (t - sin(t)) / (t2 * t);
+  }
   const Matrix3<Scalar> k = skew(phi);
   return Matrix3<Scalar>::Identity() + a * k + b * k * k;
 }
@@ -77,9 +116,14 @@ Matrix3<Scalar> se3LeftJacobianInverse(const Vector3<Scalar>& phi) {
   using std::cos;
   using std::sin;
   using std::sqrt;
-  const Scalar t2 = phi.squaredNorm(), t = sqrt(t2);
-  const Scalar c = t < Scalar(1e-4) ? Scalar(1) / Scalar(12) + t2 / Scalar(720)
-                                    : (Scalar(1) - (t / 2) * cos(t / 2) / sin(t / 2)) / t2;
+  const Scalar t2 = phi.squaredNorm();
+  Scalar c;
+  if (t2 < Scalar(1e-8)) {  // θ < 1e-4
+    c = Scalar(1.0 / 12) + t2 / Scalar(720);
+  } else {
+    const Scalar t = sqrt(t2);
+    c = (Scalar(1) - (t / 2) * cos(t / 2) / sin(t / 2)) / t2;
+  }
   const Matrix3<Scalar> k = skew(phi);
   return Matrix3<Scalar>::Identity() - Scalar(0.5) * k + c * k * k;
 }
