@@ -122,10 +122,11 @@ Oracle kktOracle(const Model<double>& model, const Problem& p) {
   o.tau_constraint = -(o.jc.transpose() * o.nu);
   o.residual = o.jc * o.qdd - rhs_rows;
 
-  o.coupling = o.jc * o.mass.llt().solve(o.jc.transpose());
+  o.coupling = Eigen::MatrixXd::Zero(m, m);
   o.rank = 0;
   o.condition = 1.0;
-  if (m > 0) {
+  if (m > 0) {  // (with no rows, Eigen's triangular solve would read a coefficient of the empty Jcᵀ: UBSan)
+    o.coupling = o.jc * o.mass.llt().solve(o.jc.transpose());
     Eigen::VectorXd s = o.coupling.diagonal().cwiseMax(0.0).cwiseSqrt();
     const double floor_scale = s.maxCoeff() > 0 ? s.maxCoeff() : 1.0;
     for (int k = 0; k < m; ++k)
