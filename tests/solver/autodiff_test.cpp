@@ -77,14 +77,20 @@ AccelerationConstraints<ADX> constantConstraints(const AccelerationConstraints<d
   return out;
 }
 
-template <typename ADPolicy>
-void checkDerivative(const char* policy_name) {
+/// The small well-conditioned chain of every test here (seed 81), fixed or on a free-flyer.
+RandomModelOptions chainOptions() {
   RandomModelOptions o;
   o.links = 4;
   o.fixed_fraction = 0.0;
   o.prismatic_fraction = 0.25;
   o.rotor_inertia_fraction = 0.5;
   o.tool_frames = 1;
+  return o;
+}
+
+template <typename ADPolicy>
+void checkDerivative(const char* policy_name) {
+  const RandomModelOptions o = chainOptions();
   const Model<double> md = randomModel<double>(o, 81);
   const Model<ADX> ma = randomModel<ADX>(o, 81);
   const int n = md.dof();
@@ -209,21 +215,12 @@ VectorX<ADX> tangentJet(const Model<double>& model, const Eigen::VectorXd& q0, i
   return q;
 }
 
-RandomModelOptions floatingChainOptions() {
-  RandomModelOptions o;
-  o.links = 4;
-  o.fixed_fraction = 0.0;
-  o.prismatic_fraction = 0.25;
-  o.rotor_inertia_fraction = 0.5;
-  o.tool_frames = 1;
-  return o;
-}
 const Model<double>& floatingModelDouble() {
-  static const Model<double> m = withRootJoint(randomModel<double>(floatingChainOptions(), 81), RootJoint::FreeFlyer);
+  static const Model<double> m = withRootJoint(randomModel<double>(chainOptions(), 81), RootJoint::FreeFlyer);
   return m;
 }
 const Model<ADX>& floatingModelAutoDiff() {
-  static const Model<ADX> m = withRootJoint(randomModel<ADX>(floatingChainOptions(), 81), RootJoint::FreeFlyer);
+  static const Model<ADX> m = withRootJoint(randomModel<ADX>(chainOptions(), 81), RootJoint::FreeFlyer);
   return m;
 }
 
