@@ -27,17 +27,22 @@ Vector3<Scalar> alignedOffset(const Model<Scalar>& model, const Workspace<Scalar
   return p == kRootBody ? ws.x_base[i].translation() : Vector3<Scalar>(ws.x_base[i].translation() - ws.x_base[p].translation());
 }
 
-/// S_i in body i's root-aligned frame: R S. For a coordinate-axis kind S = ±e_k, so that is ± column k
-/// of R in the linear or the angular half.
+/// S_i in body i's root-aligned frame, R S, written into `out` (once per body per call). For a
+/// coordinate-axis kind S = ±e_k, so that is ± column k of R in the linear or the angular half.
 template <typename Scalar>
-Motion<Scalar> alignedSubspace(const Model<Scalar>& model, const Matrix3<Scalar>& r, BodyIndex i) {
+void setAlignedSubspace(const Model<Scalar>& model, const Matrix3<Scalar>& r, BodyIndex i, Motion<Scalar>& out) {
   const int entry = model.motionSubspaceEntry(i);
   if (entry < 0) {
     const Motion<Scalar>& s = model.motionSubspace(i);
-    return Motion<Scalar>(r * s.linear(), r * s.angular());
+    out = Motion<Scalar>(r * s.linear(), r * s.angular());
+    return;
   }
-  const Vector3<Scalar> column = r.col(entry % 3) * model.bodyJointAxis(i)[entry % 3];
-  return entry < 3 ? Motion<Scalar>(column, Vector3<Scalar>::Zero()) : Motion<Scalar>(Vector3<Scalar>::Zero(), column);
+  const int k = entry < 3 ? entry : entry - 3;
+  const Scalar& sign = model.bodyJointAxis(i)[k];
+  Vector3<Scalar>& column = entry < 3 ? out.linear() : out.angular();
+  Vector3<Scalar>& zero = entry < 3 ? out.angular() : out.linear();
+  column = r.col(k) * sign;
+  zero.setZero();
 }
 
 /// ABA's first step for body i (needs poses and velocities), in its root-aligned frame: S_i, c_i,
@@ -46,7 +51,7 @@ template <typename Scalar>
 void initArticulatedBody(const Model<Scalar>& model, Workspace<Scalar>& ws, BodyIndex i) {
   const Matrix3<Scalar>& r = ws.x_base[i].rotation();
   const RigidBodyInertia<Scalar>& inertia = model.bodyInertia(i);
-  ws.subspace_aligned[i] = alignedSubspace(model, r, i);
+  setAlignedSubspace(model, r, i, ws.subspace_aligned[i]);
   ws.c_aligned[i] = Motion<Scalar>(r * ws.c[i].linear(), r * ws.c[i].angular());
   inertia.rotatedMatrix(r, ws.inertia_articulated[i].matrix());
   const Force<Scalar> bias = crossDual(ws.v[i], inertia * ws.v[i]) - ws.f_ext[i];

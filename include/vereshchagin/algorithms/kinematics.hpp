@@ -52,15 +52,73 @@ Motion<Scalar> multiDofJointVelocity(const Model<Scalar>& model, BodyIndex i, co
   return Motion<Scalar>(Vector3<Scalar>::Zero(), qd.template segment<3>(i.value()));
 }
 
+/// x × (w e_K) for the coordinate axis K: two products where a full cross product takes six, with
+/// the same bits (the products with the zero entries of w e_K only add zeros).
+template <int K, typename Scalar>
+Vector3<Scalar> crossWithAxis(const Vector3<Scalar>& x, const Scalar& w) {
+  constexpr int a = (K + 1) % 3, b = (K + 2) % 3;
+  Vector3<Scalar> out;
+  out[a] = x[b] * w;
+  out[b] = -(x[a] * w);
+  out[K] = Scalar(0);
+  matchDerivativeSize(out[K], w);  // AutoDiff: the zero takes w's derivative size
+  return out;
+}
+
+/// v_i = v_in + v_J and c_i = v_i × v_J for v_J = rate e_K (linear when Linear, angular otherwise):
+/// v_J has one non-zero entry, so v_i adds one number and c_i is one or two short cross products.
+template <bool Linear, int K, typename Scalar>
+void addAxisVelocity(Motion<Scalar>& v, Motion<Scalar>& c, const Scalar& rate) {
+  if constexpr (Linear) {  // prismatic: c = (ω × rate e_K, 0)
+    v.linear()[K] += rate;
+    c.linear() = crossWithAxis<K>(v.angular(), rate);
+    c.angular().setZero();
+    matchDerivativeSizes(c.angular(), rate);
+  } else {  // revolute: c = (v × rate e_K, ω × rate e_K)
+    v.angular()[K] += rate;
+    c.linear() = crossWithAxis<K>(v.linear(), rate);
+    c.angular() = crossWithAxis<K>(v.angular(), rate);
+  }
+}
+
+/// v_i and c_i of a one-DoF body whose S = ±e_entry (a coordinate-axis kind), the index of the entry
+/// dispatched once to constant indices.
+template <typename Scalar>
+void axisVelocity(const Model<Scalar>& model, Workspace<Scalar>& ws, BodyIndex i, int entry, const Scalar& qd_i) {
+  const BodyIndex p = model.parent(i);
+  const Scalar rate = model.bodyJointAxis(i)[entry % 3] * qd_i;  // the axis is +e_k or −e_k
+  Motion<Scalar>& v = ws.v[i];
+  if (p == kRootBody)
+    v = Motion<Scalar>();
+  else
+    v = ws.x_parent[i].applyInverse(ws.v[p]);
+  matchDerivativeSizes(v.linear(), rate);  // AutoDiff: a root body's zero parent velocity
+  matchDerivativeSizes(v.angular(), rate);
+  Motion<Scalar>& c = ws.c[i];
+  switch (entry) {
+    case 0: addAxisVelocity<true, 0>(v, c, rate); break;
+    case 1: addAxisVelocity<true, 1>(v, c, rate); break;
+    case 2: addAxisVelocity<true, 2>(v, c, rate); break;
+    case 3: addAxisVelocity<false, 0>(v, c, rate); break;
+    case 4: addAxisVelocity<false, 1>(v, c, rate); break;
+    default: addAxisVelocity<false, 2>(v, c, rate); break;
+  }
+}
+
 // c_i = v_i × v_J, the velocity-product acceleration of the joint. For a free-flyer or spherical joint
 // the whole joint's term sits on its first body: v_last × v_J = v_in × v_J (model/joint_kind.hpp), and
 // its later bodies (the same frame as their parent) get none.
 template <typename Scalar>
 void velocitySweep(const Model<Scalar>& model, Workspace<Scalar>& ws, const ConstVectorRef<Scalar>& qd) {
   for (BodyIndex i(0); i < model.dof(); ++i) {
+    const BodyPlacement rule = model.bodyPlacement(i);
+    const int entry = model.motionSubspaceEntry(i);
+    if (rule == BodyPlacement::OneDof && entry >= 0) {
+      axisVelocity(model, ws, i, entry, qd[i]);
+      continue;
+    }
     const BodyIndex p = model.parent(i);
     const Motion<Scalar> joint_velocity = model.motionSubspace(i) * qd[i];
-    const BodyPlacement rule = model.bodyPlacement(i);
     if (rule == BodyPlacement::OneDof) {
       ws.v[i] = p == kRootBody ? joint_velocity : ws.x_parent[i].applyInverse(ws.v[p]) + joint_velocity;
       ws.c[i] = ws.v[i].cross(joint_velocity);
