@@ -16,12 +16,13 @@ class RigidBodyInertia {
  public:
   /// A massless body (the zero inertia).
   RigidBodyInertia()
-      : mass_(Scalar(0)), com_(Vector3<Scalar>::Zero()), inertia_com_(Matrix3<Scalar>::Zero()) {}
+      : mass_(Scalar(0)), com_(Vector3<Scalar>::Zero()), inertia_com_(Matrix3<Scalar>::Zero()),
+        inertia_origin_(Matrix3<Scalar>::Zero()) {}
   /// \param mass        m [kg]
   /// \param com         centre of mass c [m] in this frame
   /// \param inertia_com rotational inertia about the centre of mass [kg m²], axes of this frame
   RigidBodyInertia(const Scalar& mass, const Vector3<Scalar>& com, const Matrix3<Scalar>& inertia_com)
-      : mass_(mass), com_(com), inertia_com_(inertia_com) {}
+      : mass_(mass), com_(com), inertia_com_(inertia_com), inertia_origin_(parallelAxis(mass, com, inertia_com)) {}
 
   static RigidBodyInertia Zero() { return RigidBodyInertia(); }
 
@@ -29,10 +30,7 @@ class RigidBodyInertia {
   const Vector3<Scalar>& com() const { return com_; }
   const Matrix3<Scalar>& inertiaAboutCom() const { return inertia_com_; }
   /// Rotational inertia about the frame origin: I_c + m ([c]×)ᵀ[c]× (parallel-axis theorem).
-  Matrix3<Scalar> inertiaAboutOrigin() const {
-    Matrix3<Scalar> c = skew(com_);
-    return inertia_com_ - mass_ * c * c;
-  }
+  const Matrix3<Scalar>& inertiaAboutOrigin() const { return inertia_origin_; }
 
   /// Momentum h = I v of a body moving with velocity v (same frame): f = m (v + ω × c),
   /// n = I_c ω + c × f.
@@ -61,23 +59,23 @@ class RigidBodyInertia {
   }
 
   /// The 6×6 matrix of this inertia with its axes turned by r about the frame origin, written into
-  /// `out` (ABA forms one per body per call; r = 1 gives matrix()): c' = R c, and the rotational block
-  /// R I_c Rᵀ + m(|c'|² 1 − c'c'ᵀ) from its upper triangle.
+  /// `out` (ABA forms one per body per call; r = 1 gives matrix()): h = m R c, and the rotational
+  /// block R I_o Rᵀ from its upper triangle, I_o the inertia about the origin (kept with the inertia:
+  /// the parallel-axis terms are not redone at every call).
   void rotatedMatrix(const Matrix3<Scalar>& r, Matrix6<Scalar>& out) const {
-    const Vector3<Scalar> c = r * com_;
-    const Vector3<Scalar> h = mass_ * c;
-    Scalar ri[3][3];  // R I_c
+    const Vector3<Scalar> h = mass_ * (r * com_);
+    Scalar ri[3][3];  // R I_o
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b)
-        ri[a][b] = r(a, 0) * inertia_com_(0, b) + r(a, 1) * inertia_com_(1, b) + r(a, 2) * inertia_com_(2, b);
-    const Scalar hc = h.dot(c);
-    for (int a = 0; a < 3; ++a)
-      for (int b = a; b < 3; ++b) {
-        Scalar j = ri[a][0] * r(b, 0) + ri[a][1] * r(b, 1) + ri[a][2] * r(b, 2) - h[a] * c[b];
-        if (a == b) j += hc;
-        out(3 + a, 3 + b) = out(3 + b, 3 + a) = j;
-      }
-    // [m 1, −[h]×; [h]×, ·] with h = m c'.
+        ri[a][b] = r(a, 0) * inertia_origin_(0, b) + r(a, 1) * inertia_origin_(1, b) + r(a, 2) * inertia_origin_(2, b);
+    auto rotated = [&](int a, int b) { return ri[a][0] * r(b, 0) + ri[a][1] * r(b, 1) + ri[a][2] * r(b, 2); };
+    out(3, 3) = rotated(0, 0);
+    out(4, 4) = rotated(1, 1);
+    out(5, 5) = rotated(2, 2);
+    out(3, 4) = out(4, 3) = rotated(0, 1);
+    out(3, 5) = out(5, 3) = rotated(0, 2);
+    out(4, 5) = out(5, 4) = rotated(1, 2);
+    // [m 1, −[h]×; [h]×, ·] with h = m R c.
     out.template topLeftCorner<3, 3>().setZero();
     out(0, 0) = out(1, 1) = out(2, 2) = mass_;
     out(0, 3) = out(3, 0) = Scalar(0);
@@ -136,6 +134,12 @@ class RigidBodyInertia {
   Scalar mass_;
   Vector3<Scalar> com_;
   Matrix3<Scalar> inertia_com_;
+  Matrix3<Scalar> inertia_origin_;  // I_c + m([c]×)ᵀ[c]×, derived from the three above
+
+  static Matrix3<Scalar> parallelAxis(const Scalar& mass, const Vector3<Scalar>& com, const Matrix3<Scalar>& inertia_com) {
+    const Matrix3<Scalar> c = skew(com);
+    return inertia_com - mass * c * c;
+  }
 };
 
 }  // namespace vereshchagin
