@@ -104,6 +104,7 @@ void fillWithSentinel(Workspace<double>& ws) {
   for (auto& i : ws.inertia_composite) i = RigidBodyInertia<double>(kSentinel, s, Eigen::Matrix3d::Constant(kSentinel));
   for (auto& i : ws.inertia_articulated) i = ArticulatedBodyInertia<double>(Matrix6<double>::Constant(kSentinel));
   ws.d.setConstant(kSentinel);
+  ws.d_inverse.setConstant(kSentinel);
   ws.u.setConstant(kSentinel);
 }
 
@@ -143,6 +144,7 @@ bool isSentinel(const Eigen::MatrixBase<Derived>& m) {
   check("inertia_articulated",
         all(ws.inertia_articulated, [](const ArticulatedBodyInertia<double>& i) { return isSentinel(i.matrix()); }));
   check("d", isSentinel(ws.d));
+  check("d_inverse", isSentinel(ws.d_inverse));
   check("u", isSentinel(ws.u));
   if (written.empty()) return ::testing::AssertionSuccess();
   return ::testing::AssertionFailure() << "the rejected call wrote " << written;

@@ -79,9 +79,10 @@ void articulatedInwardStep(const Model<Scalar>& model, Workspace<Scalar>& ws, Bo
     ws.u[i] = tau_i - s.angular().dot(bias.template tail<3>());
   }
   ws.u_force[i] = Force<Scalar>::fromVector(u_vec);
+  ws.d_inverse[i] = Scalar(1) / ws.d[i];  // the outward step and the solver multiply by it
   const BodyIndex p = model.parent(i);
   if (p == kRootBody) return;
-  const Vector6<Scalar> u_over_d = u_vec * (Scalar(1) / ws.d[i]);  // one division, not six
+  const Vector6<Scalar> u_over_d = u_vec * ws.d_inverse[i];
   const Vector6<Scalar> c = ws.c_aligned[i].toVector();
   // I^a = I^A − U Uᵀ/D in place: I^A_i is not needed again, and there is no 6 × 6 temporary.
   ArticulatedBodyInertia<Scalar>& ia = ws.inertia_articulated[i];
@@ -97,6 +98,7 @@ void articulatedInwardStep(const Model<Scalar>& model, Workspace<Scalar>& ws, Bo
 /// ws.a_aligned[i] = a'_i + S_i q̈_i (gravity included), and ws.a[i] the true acceleration in body
 /// coordinates (the base's −g is the same motion vector at every origin, so it is taken off as is).
 /// `extra` is the solver's constraint term w_iᵀ ν (0 for ABA).
+/// 1/D multiplies (the inward step kept it): a division would sit on the chain from body to body.
 template <typename Scalar>
 Scalar articulatedOutwardStep(const Model<Scalar>& model, Workspace<Scalar>& ws, BodyIndex i,
                               const Motion<Scalar>& a_base, const Scalar& extra) {
@@ -105,7 +107,7 @@ Scalar articulatedOutwardStep(const Model<Scalar>& model, Workspace<Scalar>& ws,
   const Vector3<Scalar> offset = alignedOffset(model, ws, i);
   const Motion<Scalar> a_in(a_parent.linear() - offset.cross(a_parent.angular()) + ws.c_aligned[i].linear(),
                             a_parent.angular() + ws.c_aligned[i].angular());
-  const Scalar qdd = (ws.u[i] - dot(a_in, ws.u_force[i]) - extra) / ws.d[i];
+  const Scalar qdd = (ws.u[i] - dot(a_in, ws.u_force[i]) - extra) * ws.d_inverse[i];
   ws.a_aligned[i] = a_in + ws.subspace_aligned[i] * qdd;
   const Matrix3<Scalar>& r = ws.x_base[i].rotation();
   const Motion<Scalar> a = ws.a_aligned[i] - a_base;

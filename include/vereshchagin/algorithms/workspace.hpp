@@ -45,7 +45,8 @@ struct Workspace {
       : dof(model.dof()), link_count(model.linkCount()), model_fingerprint(model.fingerprint()),
         x_parent(dof), x_base(dof), v(dof), a(dof), c(dof), f(dof), f_ext(dof),
         inertia_composite(dof), subspace_aligned(dof), c_aligned(dof), a_aligned(dof), inertia_articulated(dof),
-        bias_articulated(dof), u_force(dof), d(VectorX<Scalar>::Zero(dof)), u(VectorX<Scalar>::Zero(dof)) {}
+        bias_articulated(dof), u_force(dof), d(VectorX<Scalar>::Zero(dof)), d_inverse(VectorX<Scalar>::Zero(dof)),
+        u(VectorX<Scalar>::Zero(dof)) {}
 
   /// True when the workspace was sized for a model of this topology.
   bool fits(const Model<Scalar>& model) const {
@@ -75,6 +76,7 @@ struct Workspace {
   std::vector<Force<Scalar>> bias_articulated;                 ///< p^A
   std::vector<Force<Scalar>> u_force;                          ///< U = I^A S
   VectorX<Scalar> d;                                           ///< ABA: D = Sᵀ I^A S + rotor inertia
+  VectorX<Scalar> d_inverse;                                   ///< ABA: 1 / D (one division per joint)
   VectorX<Scalar> u;                                           ///< ABA: u = τ − Sᵀ p^A
 };
 

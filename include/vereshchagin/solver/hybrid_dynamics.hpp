@@ -341,7 +341,7 @@ void HybridDynamics<Scalar, Policy>::inwardStep(BodyIndex i, const ConstVectorRe
   // no transform: w_i = A_iᵀ S_i, A^a_i = A_i − (U_i / D_i) w_iᵀ (what the parent sees, already in
   // its coordinates) and e += A^aᵀ c_i + w_i u_i / D_i are a product, a rank-one update and a product.
   const Vector3<Scalar>& origin = ws_.x_base[i].translation();
-  const Scalar d_inv = Scalar(1) / ws_.d[i];
+  const Scalar& d_inv = ws_.d_inverse[i];
   const Motion<Scalar>& s_aligned = ws_.subspace_aligned[i];
   const Motion<Scalar>& c_aligned = ws_.c_aligned[i];
   const Force<Scalar>& u_aligned = ws_.u_force[i];
