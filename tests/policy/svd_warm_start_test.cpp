@@ -323,6 +323,31 @@ TEST(SvdWarmStart, ComputeAllocatesNothing) {
   EXPECT_LT(warm.policy().sweeps(), 6);  // it did warm-start (the cold solve of this pose takes 6)
 }
 
+// The m × m copy of R̃ that the warm start compares with exists only while it is on: a cold solver
+// does not carry it (2 MB at m = 500), turning the warm start on allocates it once, and with a
+// compile-time maximum of rows it is on the stack either way.
+TEST(SvdWarmStart, OnlyTheWarmStartHoldsThePreviousFactor) {
+  if (!test::countsMalloc()) GTEST_SKIP() << "malloc is not counted on this platform";
+  const Model<double> model = test::kukaLwrFromUrdfOrBuilt();
+  Solver solver(model, 6);
+  auto allocationsOf = [](auto&& action) {
+    test::NoAllocationGuard guard;
+    action();
+    return guard.stop();
+  };
+  EXPECT_EQ(allocationsOf([&] { solver.policy().setWarmStart(true); }), 1u);
+  EXPECT_EQ(allocationsOf([&] { solver.policy().setWarmStart(true); }), 0u);   // already there
+  EXPECT_EQ(allocationsOf([&] { solver.policy().setWarmStart(false); }), 0u);  // freed
+  EXPECT_EQ(allocationsOf([&] { solver.policy().setWarmStart(true); }), 1u);
+  HybridDynamics<double, Svd<double, 6>> fixed(model, 6);
+  EXPECT_EQ(allocationsOf([&] { fixed.policy().setWarmStart(true); }), 0u);
+  // And a solver copied while cold allocates one block fewer than one copied while warm.
+  const std::size_t copy_warm = allocationsOf([&] { const Solver copy(solver); });
+  solver.policy().setWarmStart(false);
+  const std::size_t copy_cold = allocationsOf([&] { const Solver copy(solver); });
+  EXPECT_EQ(copy_warm, copy_cold + 1);
+}
+
 // --- the decomposition itself ---------------------------------------------------------------------------
 
 using Jacobi = detail::OneSidedJacobiSvd<double>;

@@ -52,7 +52,7 @@ class Svd : public CouplingPolicyBase<Svd<ScalarT, MaxRowsT>, ScalarT, MaxRowsT>
     this->resizeBase(m);
     factor_.setZero(m, m);
     scaled_.setZero(m, m);
-    previous_scaled_.setZero(m, m);
+    previous_scaled_.setZero(warm_start_ ? m : 0, warm_start_ ? m : 0);  // only the warm start reads it
     row_.setZero(m);
     svd_.resize(m);
     last_singular_ = false;
@@ -124,11 +124,14 @@ class Svd : public CouplingPolicyBase<Svd<ScalarT, MaxRowsT>, ScalarT, MaxRowsT>
 
   /// Warm start (see the file comment): on, each compute() whose R̃ lies within kWarmStartReach of the
   /// previous call's starts from that call's right singular vectors. Either way the previous call is
-  /// forgotten, so the next one is decomposed cold.
+  /// forgotten, so the next one is decomposed cold. Turning it on allocates the m × m copy of R̃ it
+  /// compares with (the cold path does without it); compute() allocates nothing either way.
   void setWarmStart(bool on) {
     warm_start_ = on;
     last_singular_ = false;
     svd_.forgetPrevious();
+    const int size = on ? this->m_ : 0;
+    if (previous_scaled_.rows() != size) previous_scaled_.setZero(size, size);
   }
   bool warmStart() const { return warm_start_; }
   /// Jacobi sweeps the last compute() took (the last one finds every pair orthogonal; a warm attempt that
@@ -166,11 +169,11 @@ class Svd : public CouplingPolicyBase<Svd<ScalarT, MaxRowsT>, ScalarT, MaxRowsT>
       const Scalar inverse = Scalar(1) / this->scale_[j];
       const Scalar* factor = &factor_(0, j);
       Scalar* scaled = &scaled_(0, j);
-      Scalar* previous = &previous_scaled_(0, j);
       if (!track) {
         for (int i = 0; i <= j; ++i) scaled[i] = factor[i] * inverse;
         continue;
       }
+      Scalar* previous = &previous_scaled_(0, j);  // sized only with the warm start on
       for (int i = 0; i <= j; ++i) {
         scaled[i] = factor[i] * inverse;
         const Scalar d = scaled[i] - previous[i];
