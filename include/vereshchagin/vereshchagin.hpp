@@ -15,6 +15,7 @@
 #include "vereshchagin/model/random_model.hpp"
 #include "vereshchagin/algorithms/status.hpp"
 #include "vereshchagin/algorithms/workspace.hpp"
+#include "vereshchagin/algorithms/derivative_counts.hpp"
 #include "vereshchagin/algorithms/kinematics.hpp"
 #include "vereshchagin/algorithms/external_wrench.hpp"
 #include "vereshchagin/algorithms/jacobian.hpp"

@@ -1,5 +1,5 @@
-// HybridDynamics with Scalar = Eigen::AutoDiffScalar<Eigen::VectorXd> (the only translation unit of
-// solver_tests that instantiates anything but double), for every policy: d q̈ / d q through the whole
+// HybridDynamics, aba and rnea with Scalar = Eigen::AutoDiffScalar<Eigen::VectorXd> (the only translation
+// unit of solver_tests that instantiates anything but double), for every policy: d q̈ / d q through the whole
 // solver equals central finite differences of the double solver, on a small well-conditioned chain
 // with m = 2 feasible rows (one spatial in the link frame on a fixed tool, one classical in
 // base-aligned axes). Worst relative difference seen: 1.3e-9 (h = 1e-6, relative to
@@ -16,6 +16,12 @@
 // every policy, the same d q̈ / d q (difference 0, tolerance 1e-12). d/dv of integrate<ADX> and d/dq1
 // of difference<ADX> (tangent) match central differences of the double versions (worst 1.8e-10),
 // also at v = 0 and q1 = q0, where the angle is exactly zero.
+//
+// aba and rnea (section "aba and rnea" at the end): d q̈ / d q and d q̈ / d q̇ of aba against central
+// differences (2.3e-10, 3.6e-9), d q̈ / d τ against crba's M⁻¹ and d τ / d q̈ of rnea against M (4e-16).
+// A call whose derivative count differs from the one the model's constants took in their first call
+// (Eigen's make_coherent resizes them in place) is refused with InputError::DerivativeSize; it used to
+// abort on an Eigen assertion.
 //
 // Svd and LdltRankOne used to abort here on an Eigen assertion (CwiseBinaryOp: aLhs.rows() ==
 // aRhs.rows()): their factors start as setZero(), i.e. AutoDiff numbers with EMPTY derivative
@@ -544,6 +550,143 @@ TEST(AutoDiff, FloatingBaseIntegrateJetThroughSolverEqualsHandBuiltJet) {
   checkIntegrateJetThroughSolver<Svd<ADX>>(test::PolicyKind::Svd, true);
   checkIntegrateJetThroughSolver<LdltRankOne<ADX>>(test::PolicyKind::LdltRankOne, true);
   checkIntegrateJetThroughSolver<Rrqr<ADX>>(test::PolicyKind::Rrqr, false);
+}
+
+// --- aba and rnea --------------------------------------------------------------------------------------
+//
+// The classical algorithms with AutoDiff scalars, on the fixed-base chain above (prismatic joints, rotor
+// inertia, two external wrenches). One aba call carries 3 n derivatives (q, q̇, τ); ground truth: central
+// differences of aba<double> for q and q̇, and for τ the inverse of the mass matrix that crba<double>
+// forms (q̈ is affine in τ with slope M⁻¹). One rnea call at the q̈ found carries n derivatives (q̈):
+// it must return the τ that went in, with dτ/dq̈ = M.
+
+TEST(AutoDiff, AbaAndRneaDerivativesMatchFiniteDifferencesAndTheMassMatrix) {
+  const RandomModelOptions o = chainOptions();
+  const Model<double> md = randomModel<double>(o, 81);
+  const Model<ADX> ma = randomModel<ADX>(o, 81);
+  const int n = md.dof(), slots = 3 * n;
+  test::Random rng(83);
+  const test::Problem p = test::randomState(md, rng, 2);
+  ASSERT_EQ(p.wrenches.size(), 2u);
+  Workspace<double> wd(md);
+  Workspace<ADX> wa(ma);
+  auto aba_at = [&](const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& tau) {
+    Eigen::VectorXd qdd(n);
+    EXPECT_TRUE(test::isOk(aba(md, wd, q, qd, tau, p.gravity, p.wrenches, qdd)));
+    return qdd;
+  };
+
+  VectorX<ADX> q(n), qd(n), tau(n), qdd(n);
+  for (int i = 0; i < n; ++i) {
+    q[i] = withDerivative(p.q[i], slots, i);
+    qd[i] = withDerivative(p.qd[i], slots, n + i);
+    tau[i] = withDerivative(p.tau[i], slots, 2 * n + i);
+  }
+  Vector3<ADX> gravity;
+  for (int k = 0; k < 3; ++k) gravity[k] = constant(p.gravity[k], slots);
+  ASSERT_TRUE(test::isOk(aba(ma, wa, q, qd, tau, gravity, constantWrenches(p.wrenches, slots), qdd)));
+  const Eigen::VectorXd qdd_value = valuesOf(qdd);
+  const Eigen::MatrixXd jacobian = derivativesOf(qdd, slots);
+  ASSERT_TRUE(jacobian.allFinite());
+  EXPECT_MATRIX_NEAR(qdd_value, aba_at(p.q, p.qd, p.tau), 1e-12);
+
+  const double h = 1e-6;
+  Eigen::MatrixXd fd_q(n, n), fd_qd(n, n);
+  for (int j = 0; j < n; ++j) {
+    const Eigen::VectorXd e = h * Eigen::VectorXd::Unit(n, j);
+    fd_q.col(j) = (aba_at(p.q + e, p.qd, p.tau) - aba_at(p.q - e, p.qd, p.tau)) / (2 * h);
+    fd_qd.col(j) = (aba_at(p.q, p.qd + e, p.tau) - aba_at(p.q, p.qd - e, p.tau)) / (2 * h);
+  }
+  Eigen::MatrixXd mass(n, n);
+  ASSERT_TRUE(test::isOk(crba(md, wd, p.q, mass)));
+  const Eigen::MatrixXd m_inv = mass.inverse();
+  const Eigen::MatrixXd d_q = jacobian.leftCols(n), d_qd = jacobian.middleCols(n, n), d_tau = jacobian.rightCols(n);
+  EXPECT_MATRIX_NEAR(d_q, fd_q, 1e-6);
+  EXPECT_MATRIX_NEAR(d_qd, fd_qd, 1e-6);
+  EXPECT_MATRIX_NEAR(d_tau, m_inv, 1e-10);
+  EXPECT_GT(d_q.cwiseAbs().maxCoeff(), 1e-2);  // not trivially zero
+  EXPECT_GT(d_qd.cwiseAbs().maxCoeff(), 1e-2);
+
+  // Another derivative count: another model (the first one's constants now carry 3 n derivatives).
+  const Model<ADX> ma_n = randomModel<ADX>(o, 81);
+  Workspace<ADX> wa_n(ma_n);
+  VectorX<ADX> qdd_variable(n), tau_back(n);
+  for (int i = 0; i < n; ++i) qdd_variable[i] = withDerivative(qdd_value[i], n, i);
+  Vector3<ADX> gravity_n;
+  for (int k = 0; k < 3; ++k) gravity_n[k] = constant(p.gravity[k], n);
+  ASSERT_TRUE(test::isOk(rnea(ma_n, wa_n, constantVector(p.q, n), constantVector(p.qd, n), qdd_variable, gravity_n,
+                              constantWrenches(p.wrenches, n), tau_back)));
+  EXPECT_MATRIX_NEAR(valuesOf(tau_back), p.tau, 1e-9);
+  EXPECT_MATRIX_NEAR(derivativesOf(tau_back, n), mass, 1e-12);
+
+  test::recordError("aba/AutoDiff d qdd/dq vs central differences", test::relativeError(d_q, fd_q));
+  test::recordError("aba/AutoDiff d qdd/dqd vs central differences", test::relativeError(d_qd, fd_qd));
+  test::recordError("aba/AutoDiff d qdd/dtau vs crba's inverse mass matrix", test::relativeError(d_tau, m_inv));
+  test::recordError("rnea/AutoDiff d tau/dqdd vs crba's mass matrix",
+                    test::relativeError(derivativesOf(tau_back, n), mass));
+}
+
+// Eigen's AutoDiffScalar gives the model's constants the derivative count of their first call, in place
+// (algorithms/derivative_counts.hpp). A call with another count used to abort on an Eigen assertion
+// (and to read past the end of derivative vectors with NDEBUG); now it is refused with DerivativeSize,
+// as are inputs whose counts differ among themselves, and the model keeps working with its own count.
+TEST(AutoDiff, AnotherDerivativeCountThanTheModelsIsRefused) {
+  const RandomModelOptions o = chainOptions();
+  const Model<double> md = randomModel<double>(o, 81);
+  const int n = md.dof();
+  test::Random rng(84);
+  const test::Problem p = test::randomState(md, rng, 0);
+  auto variables = [&](const Eigen::VectorXd& x, int count, int first) {
+    VectorX<ADX> out(x.size());
+    for (Eigen::Index k = 0; k < x.size(); ++k) out[k] = withDerivative(x[k], count, first + static_cast<int>(k));
+    return out;
+  };
+  auto gravityWith = [&](int count) {
+    Vector3<ADX> g;
+    for (int k = 0; k < 3; ++k) g[k] = constant(p.gravity[k], count);
+    return g;
+  };
+  auto refused = [](const Status& s, int expected, int actual) {
+    return s.error == InputError::DerivativeSize && s.expected == expected && s.actual == actual;
+  };
+
+  const Model<ADX> ma = randomModel<ADX>(o, 81);
+  Workspace<ADX> ws(ma);
+  VectorX<ADX> qdd(n);
+  ASSERT_TRUE(test::isOk(aba(ma, ws, variables(p.q, n, 0), constantVector(p.qd, n), constantVector(p.tau, n),
+                             gravityWith(n), qdd)));
+  const Eigen::VectorXd first = valuesOf(qdd);
+  // The same model with 2 n derivatives: refused by every algorithm, before anything is computed.
+  const VectorX<ADX> q2 = variables(p.q, 2 * n, 0), qd2 = constantVector(p.qd, 2 * n);
+  const Status by_aba = aba(ma, ws, q2, qd2, constantVector(p.tau, 2 * n), gravityWith(2 * n), qdd);
+  EXPECT_TRUE(refused(by_aba, n, 2 * n)) << describe(by_aba);
+  EXPECT_NE(describe(by_aba).find("AutoDiff derivative count"), std::string::npos) << describe(by_aba);
+  EXPECT_TRUE(refused(forwardKinematics(ma, ws, q2), n, 2 * n));
+  EXPECT_TRUE(refused(rnea(ma, ws, q2, qd2, constantVector(p.tau, 2 * n), gravityWith(2 * n), qdd), n, 2 * n));
+  MatrixX<ADX> mass(n, n);
+  EXPECT_TRUE(refused(crba(ma, ws, q2, mass), n, 2 * n));
+  // With its own count it still works, and gives the same numbers.
+  ASSERT_TRUE(test::isOk(aba(ma, ws, variables(p.q, n, 0), constantVector(p.qd, n), constantVector(p.tau, n),
+                             gravityWith(n), qdd)));
+  EXPECT_MATRIX_NEAR(valuesOf(qdd), first, 0.0);
+
+  // Inputs with different counts, on a model not used yet (q with n, τ with 2 n).
+  const Model<ADX> fresh = randomModel<ADX>(o, 81);
+  Workspace<ADX> ws_fresh(fresh);
+  EXPECT_TRUE(refused(aba(fresh, ws_fresh, variables(p.q, n, 0), constantVector(p.qd, n),
+                          variables(p.tau, 2 * n, n), gravityWith(n), qdd),
+                      n, 2 * n));
+
+  // The solver: its own copy of the model keeps the count of its first compute.
+  HybridDynamics<ADX, Svd<ADX>> solver(randomModel<ADX>(o, 81), 0);
+  const LinkWrenches<ADX> none;
+  const AccelerationConstraints<ADX> free;
+  ASSERT_TRUE(test::isOk(solver.compute(variables(p.q, n, 0), constantVector(p.qd, n), constantVector(p.tau, n),
+                                        gravityWith(n), none, free)));
+  EXPECT_MATRIX_NEAR(valuesOf(solver.jointAccelerations()), first, 1e-12);
+  const Status by_solver =
+      solver.compute(q2, qd2, constantVector(p.tau, 2 * n), gravityWith(2 * n), none, free);
+  EXPECT_TRUE(refused(by_solver, n, 2 * n)) << describe(by_solver);
 }
 
 }  // namespace

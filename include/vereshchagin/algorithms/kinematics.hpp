@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "vereshchagin/algorithms/derivative_counts.hpp"
 #include "vereshchagin/algorithms/workspace.hpp"
 #include "vereshchagin/model/reference_frame.hpp"
 
@@ -188,7 +189,8 @@ namespace detail {
 /// The workspace and q (every algorithm's first checks).
 template <typename Scalar>
 Status checkConfiguration(const Model<Scalar>& model, const Workspace<Scalar>& ws, const ConstVectorRef<Scalar>& q) {
-  const Status s = checkWorkspace(ws.fits(model));
+  Status s = checkWorkspace(ws.fits(model));
+  if (s.ok()) s = checkDerivativeCounts(model, q);
   return s.ok() ? checkConfigurationVector(model, q) : s;
 }
 

@@ -1,6 +1,8 @@
 #pragma once
 // Recursive Newton–Euler inverse dynamics (Featherstone, RBDA §5.3), with rotor inertia.
 
+#include <type_traits>
+
 #include "vereshchagin/algorithms/external_wrench.hpp"
 
 namespace vereshchagin {
@@ -16,6 +18,19 @@ Status checkDynamicsInput(const Model<Scalar>& model, const Workspace<Scalar>& w
   if (s.ok()) s = checkJointVector(qd, model.dof(), InputError::VelocitySize, InputError::NonFiniteVelocity);
   if (s.ok() && !gravity.allFinite()) s = Status::failure(InputError::NonFiniteGravity);
   if (s.ok()) s = checkWrenches(model, wrenches);
+  if constexpr (!std::is_arithmetic<Scalar>::value) {
+    if (s.ok()) {
+      DerivativeCounts<Scalar> counts(model);
+      counts.add(q);
+      counts.add(qd);
+      counts.add(gravity);
+      for (const auto& w : wrenches) {
+        counts.add(w.wrench.linear());
+        counts.add(w.wrench.angular());
+      }
+      s = counts.status();
+    }
+  }
   return s;
 }
 
@@ -30,6 +45,7 @@ Status rnea(const Model<Scalar>& model, Workspace<Scalar>& ws, const ConstVector
             const LinkWrenches<Scalar>& wrenches, VectorRef<Scalar> tau) {
   Status s = detail::checkDynamicsInput(model, ws, q, qd, gravity, wrenches);
   if (s.ok()) s = detail::checkJointVector(qdd, model.dof(), InputError::AccelerationSize, InputError::NonFiniteAcceleration);
+  if (s.ok()) s = detail::checkDerivativeCounts(model, q, qd, qdd);
   if (s.ok()) s = detail::checkOutputSize(tau.size(), 1, model.dof(), 1);
   if (!s.ok()) return s;
   detail::positionSweep(model, ws, q);

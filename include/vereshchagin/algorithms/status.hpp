@@ -39,6 +39,10 @@ enum class InputError : std::uint8_t {
   IndefiniteMassMatrix,
   /// The results overflowed (finite but extreme inputs); the outputs are not valid.
   NonFiniteResult,
+  /// AutoDiff scalars: the inputs, or the inputs and the model's constants (which keep the derivative
+  /// count of their first call), carry different numbers of derivatives (expected = the first count
+  /// met, actual = the other; algorithms/derivative_counts.hpp).
+  DerivativeSize,
 };
 
 /// A short name for the error ("configuration size", ...).
@@ -64,6 +68,8 @@ inline const char* inputErrorName(InputError e) {
     case InputError::NonFiniteConstraint: return "non-finite constraint";
     case InputError::IndefiniteMassMatrix: return "mass matrix not positive definite (non-physical inertias?)";
     case InputError::NonFiniteResult: return "non-finite result (overflow)";
+    case InputError::DerivativeSize:
+      return "AutoDiff derivative count differs (from the model's first call or between inputs: one model and solver per count)";
   }
   return "?";
 }

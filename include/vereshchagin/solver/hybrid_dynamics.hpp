@@ -253,6 +253,17 @@ Status HybridDynamics<Scalar, Policy>::validate(const ConstVectorRef<Scalar>& q,
     m += rows;
   }
   if (m != m_) return Status::failure(InputError::ConstraintRowCount, -1, -1, m_, m);
+  if constexpr (!std::is_arithmetic<Scalar>::value) {  // algorithms/derivative_counts.hpp
+    detail::DerivativeCounts<Scalar> counts(model_);
+    counts.add(q);
+    counts.add(qd);
+    counts.add(tau);
+    for (const auto& set : constraints) {
+      counts.add(set.directions);
+      counts.add(set.acceleration_energy);
+    }
+    s = counts.status();
+  }
   return s;
 }
 

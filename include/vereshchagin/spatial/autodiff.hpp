@@ -32,6 +32,11 @@ void matchDerivativeSize(AutoDiffScalar<D>& x, const AutoDiffScalar<D>& like) {
     x.derivatives().setZero();
   }
 }
+/// vereshchagin::derivativeCount for AutoDiff: the length of the derivative vector.
+template <typename D>
+int derivativeCount(const AutoDiffScalar<D>& x) {
+  return static_cast<int>(x.derivatives().size());
+}
 /// vereshchagin::zeroValue for AutoDiff: the value only.
 template <typename D>
 void zeroValue(AutoDiffScalar<D>& x) {

@@ -23,6 +23,12 @@ template <typename Scalar> using Matrix6X = Eigen::Matrix<Scalar, 6, Eigen::Dyna
 template <typename Scalar>
 void matchDerivativeSize(Scalar& /*x*/, const Scalar& /*like*/) {}
 
+/// The number of derivatives x carries: none for a plain scalar (spatial/autodiff.hpp overloads it).
+template <typename Scalar>
+int derivativeCount(const Scalar& /*x*/) {
+  return 0;
+}
+
 /// Sets the value of x to zero. For AutoDiff (overloaded in spatial/autodiff.hpp) the derivatives stay:
 /// a value flushed as rounding noise keeps its sensitivity, and its derivative vector its size.
 template <typename Scalar>
