@@ -718,6 +718,31 @@ TEST(FloatingConfiguration, FreeFlyerIntegrateIsTheBodyTwistExponential) {
   printWorst("free-flyer integrate vs ODE solution of dG/dt = G xi", worst);
 }
 
+// V(φ), the left Jacobian behind a free-flyer's integrate, against its power series Σ [φ]×ⁿ / (n + 1)!
+// summed in long double (no closed form involved), from θ = 1e-6 through the small-angle switch at
+// 1e-4 to 1. Its [φ]× coefficient (1 − cos θ)/θ² used to be formed as a difference, which erred by
+// ε/θ: 2e-12 just above the switch.
+TEST(FloatingConfiguration, LeftJacobianIsExactToRoundingAtSmallAngles) {
+  Random rng(951);
+  double worst = 0.0;
+  for (double theta = 1e-6; theta < 1.5; theta *= 1.25) {
+    const Eigen::Vector3d phi = theta * rng.vector3(-1.0, 1.0).normalized();
+    const Eigen::Matrix<long double, 3, 3> k = hat(phi).cast<long double>();
+    Eigen::Matrix<long double, 3, 3> term = Eigen::Matrix<long double, 3, 3>::Identity(), series = term;
+    for (int n = 1; n < 30; ++n) {
+      term = term * k / static_cast<long double>(n + 1);
+      series += term;
+    }
+    const Eigen::Matrix3d v = detail::se3LeftJacobian(phi);
+    const double error = (v - series.cast<double>()).cwiseAbs().maxCoeff();
+    EXPECT_LE(error, 4 * std::numeric_limits<double>::epsilon()) << "theta " << theta;
+    const double inverse_error = (detail::se3LeftJacobianInverse(phi) * v - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+    EXPECT_LE(inverse_error, 8 * std::numeric_limits<double>::epsilon()) << "theta " << theta;
+    worst = std::max(worst, error);
+  }
+  printWorst("V(phi) vs its power series in long double, theta 1e-6 .. 1.4 (absolute)", worst);
+}
+
 TEST(FloatingConfiguration, NeutralIsTheFixedBaseModelAtZeroAndRandomIsUnit) {
   for (const Robot& robot : robots()) {
     SCOPED_TRACE(robot.name);

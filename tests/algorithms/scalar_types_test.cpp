@@ -53,6 +53,35 @@ TEST(FloatScalar, RneaCrbaAbaAgreeWithDouble) {
   }
 }
 
+// integrate and difference in float, on a free-flyer carrying a small random chain, against double:
+// rotation vectors from 1e-6 to 1 rad, through the small-angle switch at θ = 1e-4 (where (1 − cos θ)/θ²
+// formed as a difference was 0 or 1.5 in float instead of 0.5).
+TEST(FloatScalar, IntegrateAndDifferenceAgreeWithDouble) {
+  RandomModelOptions o;
+  o.links = 3;
+  o.fixed_fraction = 0.0;
+  const Model<double> md = withRootJoint(randomModel<double>(o, 63), RootJoint::FreeFlyer);
+  const Model<float> mf = withRootJoint(randomModel<float>(o, 63), RootJoint::FreeFlyer);
+  ASSERT_EQ(md.nq(), mf.nq());
+  test::Random rng(64);
+  const Eigen::VectorXd q0 = randomConfiguration(md, rng.engine());
+  double worst = 0.0;
+  for (double theta = 1e-6; theta < 1.5; theta *= 1.5) {
+    Eigen::VectorXd v = rng.matrix(md.nv(), 1, -1.0, 1.0);
+    v.segment<3>(3) = theta * v.segment<3>(3).normalized();  // the free-flyer's rotation vector
+    const Eigen::VectorXd q1 = integrate(md, q0, v, 1.0);
+    const Eigen::VectorXf q1_f = integrate(mf, Eigen::VectorXf(q0.cast<float>()), Eigen::VectorXf(v.cast<float>()), 1.0f);
+    const Eigen::VectorXf v_f = difference(mf, Eigen::VectorXf(q0.cast<float>()), Eigen::VectorXf(q1.cast<float>()));
+    // Inputs rounded to float (6e-8 relative) and a few dozen operations.
+    const double q_error = (q1_f.cast<double>() - q1).cwiseAbs().maxCoeff();
+    const double v_error = (v_f.cast<double>() - v).cwiseAbs().maxCoeff();
+    EXPECT_LE(q_error, 1e-6) << "theta " << theta;
+    EXPECT_LE(v_error, 1e-5) << "theta " << theta;
+    worst = std::max({worst, q_error, v_error});
+  }
+  std::printf("float integrate / difference vs double, theta 1e-6 .. 1.4 (absolute): %.1e\n", worst);
+}
+
 using AD = Eigen::AutoDiffScalar<Eigen::Vector3d>;
 
 TEST(AutoDiffScalar, AbaDerivativeMatchesFiniteDifferences) {

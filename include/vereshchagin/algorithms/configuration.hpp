@@ -90,7 +90,9 @@ Eigen::Matrix<Scalar, 4, 1> quaternionProduct(const Eigen::Matrix<Scalar, 4, 1>&
 // which cannot be added to one with derivatives (Eigen asserts aLhs.rows() == aRhs.rows()).
 
 /// V(φ) = 1 + (1 − cos θ)/θ² [φ]× + (θ − sin θ)/θ³ [φ]×²: the exponential of the twist (ρ, φ) is
-/// (exp[φ]×, V(φ) ρ).
+/// (exp[φ]×, V(φ) ρ). 1 − cos θ is formed as 2 sin²(θ/2): as a difference it loses all but θ²/ε of
+/// its digits, and [φ]× is only of size θ, so V would err by ε/θ (2e-12 at θ = 1e-4 in double, all
+/// of the term in float). θ − sin θ cancels as well, but [φ]×² is of size θ²: its error stays ε.
 template <typename Scalar>
 Matrix3<Scalar> se3LeftJacobian(const Vector3<Scalar>& phi) {
   using std::cos;
@@ -103,7 +105,8 @@ Matrix3<Scalar> se3LeftJacobian(const Vector3<Scalar>& phi) {
     b = Scalar(1.0 / 6) - t2 / Scalar(120);
   } else {
     const Scalar t = sqrt(t2);
-    a = (Scalar(1) - cos(t)) / t2;
+    const Scalar half_sinc = sin(t / 2) / t;
+    a = Scalar(2) * half_sinc * half_sinc;
     b = (t - sin(t)) / (t2 * t);
   }
   const Matrix3<Scalar> k = skew(phi);
