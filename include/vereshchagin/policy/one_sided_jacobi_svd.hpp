@@ -215,12 +215,14 @@ class OneSidedJacobiSvd {
   // Long columns take four rows per iteration: the one-row loop's speed there moved by 28 % with where
   // the compiler happened to place it (n = m = 500), the four-row one's did not; on short columns
   // (m ≤ 6) the four-row loop and its remainder cost more than they save. Every entry is computed by the
-  // same two expressions either way.
+  // same two expressions either way. Since the long loop's remainder is the same loop, clang stopped
+  // vectorising the short one (Svd at m = 6: 41.9k → 44.7k instructions a call); vectorize(enable)
+  // restores it (42.4k).
   static void rotateColumns(Scalar* __restrict xp, Scalar* __restrict xq, Eigen::Index n, const Scalar c,
                             const Scalar s) {
     if (n >= kFourRowsFrom) return rotateLongColumns(xp, xq, n, c, s);
 #if defined(__clang__)
-#pragma clang loop unroll(disable)
+#pragma clang loop unroll(disable) vectorize(enable)
 #endif
     for (Eigen::Index i = 0; i < n; ++i) {
       const Scalar a = xp[i], b = xq[i];
