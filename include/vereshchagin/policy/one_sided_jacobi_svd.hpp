@@ -215,14 +215,16 @@ class OneSidedJacobiSvd {
   // Long columns take four rows per iteration: the one-row loop's speed there moved by 28 % with where
   // the compiler happened to place it (n = m = 500), the four-row one's did not; on short columns
   // (m ≤ 6) the four-row loop and its remainder cost more than they save. Every entry is computed by the
-  // same two expressions either way. Since the long loop's remainder is the same loop, clang stopped
-  // vectorising the short one (Svd at m = 6: 41.9k → 44.7k instructions a call); vectorize(enable)
-  // restores it (42.4k).
+  // same two expressions either way. With the long loop's remainder written out as a copy of the short
+  // loop, clang 14 stopped vectorising the short one (Svd at m = 6: 41.9k → 44.7k instructions a call);
+  // calling the short loop for the remainder gives it back (42.2k), but costs gcc 12 2.4k there, so
+  // each compiler gets its own remainder. (A vectorize(enable) pragma did it too, but fails the build
+  // where the loop cannot be vectorised, as under AddressSanitizer with -Werror.)
   static void rotateColumns(Scalar* __restrict xp, Scalar* __restrict xq, Eigen::Index n, const Scalar c,
                             const Scalar s) {
     if (n >= kFourRowsFrom) return rotateLongColumns(xp, xq, n, c, s);
 #if defined(__clang__)
-#pragma clang loop unroll(disable) vectorize(enable)
+#pragma clang loop unroll(disable)
 #endif
     for (Eigen::Index i = 0; i < n; ++i) {
       const Scalar a = xp[i], b = xq[i];
@@ -245,11 +247,15 @@ class OneSidedJacobiSvd {
       xq[i + 2] = s * a2 + c * b2;
       xq[i + 3] = s * a3 + c * b3;
     }
+#if defined(__clang__)
+    rotateColumns(xp + i, xq + i, n - i, c, s);  // the last n mod 4 rows (see rotateColumns)
+#else
     for (; i < n; ++i) {
       const Scalar a = xp[i], b = xq[i];
       xp[i] = c * a - s * b;
       xq[i] = s * a + c * b;
     }
+#endif
   }
 
   // The m (m − 1) / 2 pairs (p < q) of a sweep, in cyclic order, and in round-robin order (the circle
