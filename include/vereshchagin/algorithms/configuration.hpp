@@ -91,8 +91,9 @@ Eigen::Matrix<Scalar, 4, 1> quaternionProduct(const Eigen::Matrix<Scalar, 4, 1>&
 
 /// V(φ) = 1 + (1 − cos θ)/θ² [φ]× + (θ − sin θ)/θ³ [φ]×²: the exponential of the twist (ρ, φ) is
 /// (exp[φ]×, V(φ) ρ). 1 − cos θ is formed as 2 sin²(θ/2): as a difference it loses all but θ²/ε of
-/// its digits, and [φ]× is only of size θ, so V would err by ε/θ (2e-12 at θ = 1e-4 in double, all
-/// of the term in float). θ − sin θ cancels as well, but [φ]×² is of size θ²: its error stays ε.
+/// its digits, and [φ]× is only of size θ, so V would err by up to ε/θ (2.4e-13 measured just above
+/// θ = 1e-4 in double, all of the term in float). θ − sin θ cancels as well, but [φ]×² is of size θ²:
+/// its error stays ε.
 template <typename Scalar>
 Matrix3<Scalar> se3LeftJacobian(const Vector3<Scalar>& phi) {
   using std::cos;
