@@ -132,9 +132,8 @@ template <typename Scalar>
 Status aba(const Model<Scalar>& model, Workspace<Scalar>& ws, const ConstVectorRef<Scalar>& q,
            const ConstVectorRef<Scalar>& qd, const ConstVectorRef<Scalar>& tau, const Vector3<Scalar>& gravity,
            const LinkWrenches<Scalar>& wrenches, VectorRef<Scalar> qdd) {
-  Status s = detail::checkDynamicsInput(model, ws, q, qd, gravity, wrenches);
+  Status s = detail::checkDynamicsInput(model, ws, q, qd, tau, gravity, wrenches);
   if (s.ok()) s = detail::checkJointVector(tau, model.dof(), InputError::TorqueSize, InputError::NonFiniteTorque);
-  if (s.ok()) s = detail::checkDerivativeCounts(model, q, qd, tau);
   if (s.ok()) s = detail::checkOutputSize(qdd.size(), 1, model.dof(), 1);
   if (!s.ok()) return s;
   detail::positionSweep(model, ws, q);

@@ -9,11 +9,13 @@ namespace vereshchagin {
 
 namespace detail {
 
-/// The checks every dynamics call shares: the workspace, q, q̇, gravity and the wrenches.
+/// The checks every dynamics call shares: the workspace, q, q̇, gravity and the wrenches; with AutoDiff
+/// scalars also one derivative count for all of them, the model and `joint_input` (the call's τ or q̈,
+/// whose own size and finiteness the caller checks).
 template <typename Scalar>
 Status checkDynamicsInput(const Model<Scalar>& model, const Workspace<Scalar>& ws, const ConstVectorRef<Scalar>& q,
-                          const ConstVectorRef<Scalar>& qd, const Vector3<Scalar>& gravity,
-                          const LinkWrenches<Scalar>& wrenches) {
+                          const ConstVectorRef<Scalar>& qd, [[maybe_unused]] const ConstVectorRef<Scalar>& joint_input,
+                          const Vector3<Scalar>& gravity, const LinkWrenches<Scalar>& wrenches) {
   Status s = checkConfiguration(model, ws, q);
   if (s.ok()) s = checkJointVector(qd, model.dof(), InputError::VelocitySize, InputError::NonFiniteVelocity);
   if (s.ok() && !gravity.allFinite()) s = Status::failure(InputError::NonFiniteGravity);
@@ -23,6 +25,7 @@ Status checkDynamicsInput(const Model<Scalar>& model, const Workspace<Scalar>& w
       DerivativeCounts<Scalar> counts(model);
       counts.add(q);
       counts.add(qd);
+      counts.add(joint_input);
       counts.add(gravity);
       for (const auto& w : wrenches) {
         counts.add(w.wrench.linear());
@@ -43,9 +46,8 @@ template <typename Scalar>
 Status rnea(const Model<Scalar>& model, Workspace<Scalar>& ws, const ConstVectorRef<Scalar>& q,
             const ConstVectorRef<Scalar>& qd, const ConstVectorRef<Scalar>& qdd, const Vector3<Scalar>& gravity,
             const LinkWrenches<Scalar>& wrenches, VectorRef<Scalar> tau) {
-  Status s = detail::checkDynamicsInput(model, ws, q, qd, gravity, wrenches);
+  Status s = detail::checkDynamicsInput(model, ws, q, qd, qdd, gravity, wrenches);
   if (s.ok()) s = detail::checkJointVector(qdd, model.dof(), InputError::AccelerationSize, InputError::NonFiniteAcceleration);
-  if (s.ok()) s = detail::checkDerivativeCounts(model, q, qd, qdd);
   if (s.ok()) s = detail::checkOutputSize(tau.size(), 1, model.dof(), 1);
   if (!s.ok()) return s;
   detail::positionSweep(model, ws, q);

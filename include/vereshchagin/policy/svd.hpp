@@ -52,7 +52,7 @@ class Svd : public CouplingPolicyBase<Svd<ScalarT, MaxRowsT>, ScalarT, MaxRowsT>
     this->resizeBase(m);
     factor_.setZero(m, m);
     scaled_.setZero(m, m);
-    previous_scaled_.setZero(warm_start_ ? m : 0, warm_start_ ? m : 0);  // only the warm start reads it
+    sizePreviousFactor();
     row_.setZero(m);
     svd_.resize(m);
     last_singular_ = false;
@@ -130,8 +130,7 @@ class Svd : public CouplingPolicyBase<Svd<ScalarT, MaxRowsT>, ScalarT, MaxRowsT>
     warm_start_ = on;
     last_singular_ = false;
     svd_.forgetPrevious();
-    const int size = on ? this->m_ : 0;
-    if (previous_scaled_.rows() != size) previous_scaled_.setZero(size, size);
+    sizePreviousFactor();
   }
   bool warmStart() const { return warm_start_; }
   /// Jacobi sweeps the last compute() took (the last one finds every pair orthogonal; a warm attempt that
@@ -158,6 +157,12 @@ class Svd : public CouplingPolicyBase<Svd<ScalarT, MaxRowsT>, ScalarT, MaxRowsT>
     for (int i = 0; i < m; ++i) nu[i] /= this->scale_[i];
   }
   void reconstruct(Matrix& l) const { l.noalias() = factor_.transpose() * factor_; }
+
+  // previous_scaled_ is m × m with the warm start on and empty without it (only the warm start reads it).
+  void sizePreviousFactor() {
+    const int size = warm_start_ ? this->m_ : 0;
+    if (previous_scaled_.rows() != size) previous_scaled_.setZero(size, size);
+  }
 
   // R̃ = R S⁻¹, upper triangle only (the lower one stays zero from resize()). With `track` (the warm
   // start on), the same pass keeps R̃ for the next call and returns whether it lies within

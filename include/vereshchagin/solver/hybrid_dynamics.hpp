@@ -235,7 +235,7 @@ Status HybridDynamics<Scalar, Policy>::validate(const ConstVectorRef<Scalar>& q,
                                                 const ConstVectorRef<Scalar>& tau, const Vector3<Scalar>& gravity,
                                                 const LinkWrenches<Scalar>& wrenches,
                                                 const AccelerationConstraints<Scalar>& constraints) const {
-  Status s = detail::checkDynamicsInput(model_, ws_, q, qd, gravity, wrenches);
+  Status s = detail::checkDynamicsInput(model_, ws_, q, qd, tau, gravity, wrenches);
   if (s.ok()) s = detail::checkJointVector(tau, model_.dof(), InputError::TorqueSize, InputError::NonFiniteTorque);
   if (!s.ok()) return s;
   int m = 0;
@@ -253,11 +253,9 @@ Status HybridDynamics<Scalar, Policy>::validate(const ConstVectorRef<Scalar>& q,
     m += rows;
   }
   if (m != m_) return Status::failure(InputError::ConstraintRowCount, -1, -1, m_, m);
-  if constexpr (!std::is_arithmetic<Scalar>::value) {  // algorithms/derivative_counts.hpp
+  if constexpr (!std::is_arithmetic<Scalar>::value) {  // the constraints' derivative count: q's and the model's
     detail::DerivativeCounts<Scalar> counts(model_);
     counts.add(q);
-    counts.add(qd);
-    counts.add(tau);
     for (const auto& set : constraints) {
       counts.add(set.directions);
       counts.add(set.acceleration_energy);
