@@ -51,6 +51,7 @@ using Mat6 = Eigen::Matrix<double, 6, 6>;
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 using test::failedWith;
 using test::isOk;
+using test::modelErrorOf;
 using test::Random;
 using test::randomMultiDofTree;
 
@@ -955,15 +956,6 @@ TEST(FloatingBaseInput, IntegrateAndDifferenceRejectNonUnitQuaternions) {
       EXPECT_TRUE(failedWith(sd, InputError::NonUnitQuaternion, -2, at));
     }
   }
-}
-
-std::string modelErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ModelError& e) {
-    return e.what();
-  }
-  return "";
 }
 
 TEST(FloatingBaseInput, FloatingJointBelowTheRootIsAModelError) {

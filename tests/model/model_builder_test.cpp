@@ -295,6 +295,20 @@ TEST(ModelEdit, WithRotorInertiasAddsExactlyDOnTheDiagonal) {
               ::testing::ThrowsMessage<ModelError>(HasSubstr("expected " + std::to_string(m.dof()))));
   EXPECT_THAT([&] { withRotorInertias(m, Eigen::VectorXd::Constant(m.dof(), -1.0)); },
               ::testing::ThrowsMessage<ModelError>(HasSubstr("rotor inertia")));
+  // A free-flyer's six bodies are one joint: a value on any of them is refused (only the last one
+  // used to be checked, and the others were dropped without a word).
+  const Model<double> flyer = withRootJoint(m, RootJoint::FreeFlyer);
+  for (int k = 0; k < 6; ++k) {
+    Eigen::VectorXd on_base = Eigen::VectorXd::Zero(flyer.dof());
+    on_base[k] = 50.0;
+    EXPECT_THAT([&] { withRotorInertias(flyer, on_base); },
+                ::testing::ThrowsMessage<ModelError>(AllOf(HasSubstr("entry " + std::to_string(k)), HasSubstr("'root_joint'"),
+                                                           HasSubstr("one-DoF joints only"))));
+  }
+  Eigen::VectorXd on_arm = Eigen::VectorXd::Zero(flyer.dof());
+  on_arm.tail(m.dof()) = d;
+  const Model<double> flyer_d = withRotorInertias(flyer, on_arm);
+  for (BodyIndex b(0); b < flyer.dof(); ++b) EXPECT_EQ(flyer_d.rotorInertia(b), on_arm[b]);
 }
 
 // --- validation errors ------------------------------------------------------------------------------
@@ -412,6 +426,15 @@ TEST(ModelValidation, ZeroAxis) {
   b.addLink("l3", body());
   b.addJoint("j3", JointType::Continuous, "l2", "l3", X(), Eigen::Vector3d::Zero());
   EXPECT_THAT(buildError(b), AllOf(HasSubstr("'j3'"), HasSubstr("axis is zero")));
+  // An axis whose norm overflows is a direction all the same (it used to be normalised to zero).
+  for (const double big : {1e200, 1e308}) {
+    Builder h = twoLinkChain();
+    h.addLink("l3", body());
+    h.addJoint("j3", JointType::Continuous, "l2", "l3", X(), Eigen::Vector3d(0, -big, big));
+    const Model<double> m = h.build();
+    const BodyIndex j3 = m.bodyOfLink(m.linkIndex("l3"));
+    EXPECT_MATRIX_NEAR(m.joint(m.jointOfBody(j3)).axis, Eigen::Vector3d(0, -1, 1).normalized(), 1e-16) << big;
+  }
   // A fixed joint's axis is ignored.
   Builder c = twoLinkChain();
   c.addLink("l3", body());

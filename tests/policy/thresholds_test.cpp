@@ -7,6 +7,10 @@
 // Rrqr: |r_kk|) lies between the two lost thresholds.
 
 #include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -125,6 +129,25 @@ TEST_P(ThresholdsTest, WellConditionedTaskIsFullRank) {
   solver.setThresholds(t);
   ASSERT_TRUE(test::isOk(solver.compute(p.q, p.qd, p.tau, p.gravity, p.wrenches, p.constraints)));
   EXPECT_EQ(solver.status(), CouplingStatus::NearSingular);
+}
+
+TEST(Thresholds, OutOfRangeOrNanThresholdsAreRefused) {
+  // With lost = NaN every comparison failed: every task came out of rank 0, singular, with ν = 0.
+  LdltRankOne<double> policy;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const auto& [lost, near_singular] : std::vector<std::pair<double, double>>{
+           {nan, 1e-6}, {1e-11, nan}, {-1e-3, 1e-6}, {1.0, 1.0}, {1e-6, 1e-9}, {1e-11, 1.5}}) {
+    CouplingThresholds<double> t;
+    t.lost = lost;
+    t.near_singular = near_singular;
+    EXPECT_THROW(policy.setThresholds(t), std::invalid_argument) << lost << ", " << near_singular;
+  }
+  EXPECT_EQ(policy.thresholds().lost, 1e-11);  // a refused set changes nothing
+  CouplingThresholds<double> edge;
+  edge.lost = 0.0;
+  edge.near_singular = 0.0;
+  EXPECT_NO_THROW(policy.setThresholds(edge));
+  EXPECT_EQ(policy.thresholds().lost, 0.0);
 }
 
 }  // namespace

@@ -1,9 +1,14 @@
 #pragma once
-// gtest assertions on a Status: EXPECT_TRUE(isOk(aba(...))) prints describe(status) when it fails.
+// gtest assertions on a Status: EXPECT_TRUE(isOk(aba(...))) prints describe(status) when it fails;
+// and the message of the ModelError a set-up call throws.
+
+#include <functional>
+#include <string>
 
 #include <gtest/gtest.h>
 
 #include "vereshchagin/algorithms/status.hpp"
+#include "vereshchagin/model/model_error.hpp"
 
 namespace vereshchagin::test {
 
@@ -18,6 +23,16 @@ inline ::testing::AssertionResult failedWith(const Status& s, InputError error, 
     return ::testing::AssertionSuccess();
   return ::testing::AssertionFailure() << "got \"" << describe(s) << "\" (item " << s.item << ", row " << s.row
                                        << "), expected " << inputErrorName(error);
+}
+
+/// what() of the ModelError that f throws, or "" when it throws none.
+inline std::string modelErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const ModelError& e) {
+    return e.what();
+  }
+  return "";
 }
 
 }  // namespace vereshchagin::test

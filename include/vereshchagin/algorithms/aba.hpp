@@ -116,11 +116,14 @@ Scalar articulatedOutwardStep(const Model<Scalar>& model, Workspace<Scalar>& ws,
 }
 
 /// After the inward sweep: every articulated inertia D is positive (the mass matrix is positive
-/// definite), or the body where it is not.
+/// definite), or the body where it is not. A D that is not finite overflowed (finite inputs can give
+/// no NaN otherwise): that is an overflow, not a non-physical inertia.
 template <typename Scalar>
 Status checkArticulatedInertias(const Model<Scalar>& model, const Workspace<Scalar>& ws) {
-  for (BodyIndex i(0); i < model.dof(); ++i)
-    if (!(ws.d[i] > Scalar(0)) || !isFiniteScalar(ws.d[i])) return Status::failure(InputError::IndefiniteMassMatrix, i);
+  for (BodyIndex i(0); i < model.dof(); ++i) {
+    if (!isFiniteScalar(ws.d[i])) return Status::failure(InputError::NonFiniteResult);
+    if (!(ws.d[i] > Scalar(0))) return Status::failure(InputError::IndefiniteMassMatrix, i);
+  }
   return Status::success();
 }
 

@@ -170,6 +170,7 @@ Status integrate(const Model<Scalar>& model, const ConstVectorRef<Scalar>& q, co
       case BodyPlacement::SameAsParent: break;
     }
   }
+  if (!detail::allEntriesFinite(q_out)) return Status::failure(InputError::NonFiniteResult);
   return s;
 }
 
@@ -208,6 +209,7 @@ Status difference(const Model<Scalar>& model, const ConstVectorRef<Scalar>& q0, 
       case BodyPlacement::SameAsParent: break;
     }
   }
+  if (!detail::allEntriesFinite(v)) return Status::failure(InputError::NonFiniteResult);
   return s;
 }
 
@@ -262,8 +264,9 @@ VectorX<Scalar> randomConfiguration(const Model<Scalar>& model, Generator& rng) 
         const bool rotation = !isPrismaticKind(model.bodyJointKind(i));
         const Scalar lo = j.limits.lower, hi = j.limits.upper;
         const bool limited = j.type != JointType::Planar && isfinite(lo) && isfinite(hi) && lo < hi;
-        const Scalar half = limited ? (hi - lo) / 2 : (rotation ? pi : Scalar(1));
-        const Scalar mid = limited ? (hi + lo) / 2 : Scalar(0);
+        // Halved before they are combined: hi − lo overflows for limits such as ±1e308.
+        const Scalar half = limited ? hi / 2 - lo / 2 : (rotation ? pi : Scalar(1));
+        const Scalar mid = limited ? lo / 2 + hi / 2 : Scalar(0);
         q[k] = mid + half * Scalar(unit(rng));
         break;
       }

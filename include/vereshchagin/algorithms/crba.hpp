@@ -28,6 +28,8 @@ Status crba(const Model<Scalar>& model, Workspace<Scalar>& ws, const ConstVector
       mass(i, j) = mass(j, i) = dot(model.motionSubspace(j), f);
     }
   }
+  for (Eigen::Index c = 0; c < mass.cols(); ++c)
+    if (!detail::allEntriesFinite(mass.col(c))) return Status::failure(InputError::NonFiniteResult);
   return s;
 }
 

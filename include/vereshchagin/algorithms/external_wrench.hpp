@@ -20,12 +20,13 @@ using LinkWrenches = std::vector<LinkWrench<Scalar>>;
 
 namespace detail {
 
-/// Every wrench on a link of the model, and finite.
+/// Every wrench on a link of the model, in a known frame, and finite.
 template <typename Scalar>
 Status checkWrenches(const Model<Scalar>& model, const LinkWrenches<Scalar>& wrenches) {
   for (std::size_t k = 0; k < wrenches.size(); ++k) {
     const Status s = checkLink(model, wrenches[k].link, static_cast<int>(k));
     if (!s.ok()) return s;
+    if (!isKnownFrame(wrenches[k].frame)) return Status::failure(InputError::UnknownFrame, static_cast<int>(k));
     if (!wrenches[k].wrench.toVector().allFinite()) return Status::failure(InputError::NonFiniteWrench, static_cast<int>(k));
   }
   return Status::success();

@@ -12,14 +12,17 @@ Status linkJacobian(const Model<Scalar>& model, const Workspace<Scalar>& ws, Lin
                     MatrixRef<Scalar> jacobian) {
   Status s = detail::checkWorkspace(ws.fits(model));
   if (s.ok()) s = detail::checkLink(model, link);
+  if (s.ok() && !isKnownFrame(frame)) s = Status::failure(InputError::UnknownFrame);
   if (s.ok()) s = detail::checkOutputSize(jacobian.rows(), jacobian.cols(), 6, model.dof());
   if (!s.ok()) return s;
   jacobian.setZero();
   const BodyIndex b = model.bodyOfLink(link);
   if (b == kRootBody) return s;
   const Transform<Scalar> frame_in_base = ws.x_base[b] * frameInBody(model, ws, link, frame);
-  for (BodyIndex j = b; j != kRootBody; j = model.parent(j))
+  for (BodyIndex j = b; j != kRootBody; j = model.parent(j)) {
     jacobian.col(j) = frame_in_base.applyInverse(ws.x_base[j] * model.motionSubspace(j)).toVector();
+    if (!detail::allEntriesFinite(jacobian.col(j))) return Status::failure(InputError::NonFiniteResult);
+  }
   return s;
 }
 
@@ -31,6 +34,7 @@ Status linkJacobianDotTimesQd(const Model<Scalar>& model, const Workspace<Scalar
                               ReferenceFrame frame, Motion<Scalar>& jdot_qd) {
   Status s = detail::checkWorkspace(ws.fits(model));
   if (s.ok()) s = detail::checkLink(model, link);
+  if (s.ok() && !isKnownFrame(frame)) s = Status::failure(InputError::UnknownFrame);
   if (!s.ok()) return s;
   jdot_qd = Motion<Scalar>();
   const BodyIndex b = model.bodyOfLink(link);
@@ -42,6 +46,7 @@ Status linkJacobianDotTimesQd(const Model<Scalar>& model, const Workspace<Scalar
   jdot_qd = frame != ReferenceFrame::BaseAligned
                 ? bias
                 : toAccelerationKind(bias, linkVelocity(model, ws, link, frame), AccelerationKind::Classical);
+  if (!detail::allEntriesFinite(jdot_qd.toVector())) return Status::failure(InputError::NonFiniteResult);
   return s;
 }
 

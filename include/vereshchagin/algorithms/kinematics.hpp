@@ -196,14 +196,33 @@ Status checkConfiguration(const Model<Scalar>& model, const Workspace<Scalar>& w
 
 }  // namespace detail
 
-// Every overload checks all its arguments before it writes anything.
+// Every overload checks all its arguments before it writes anything, and what it wrote after:
+// finite but extreme inputs (a prismatic q of 1e308) can overflow (NonFiniteResult).
+
+namespace detail {
+
+/// Every pose's translation finite, and with `motions` every body velocity and c (and acceleration)
+/// too (the rotations of finite angles are).
+template <typename Scalar>
+Status checkKinematicsResult(const Model<Scalar>& model, const Workspace<Scalar>& ws, int motions) {
+  for (BodyIndex i(0); i < model.dof(); ++i) {
+    bool finite = allEntriesFinite(ws.x_base[i].translation());
+    if (motions >= 1) finite = finite && allEntriesFinite(ws.v[i].toVector()) && allEntriesFinite(ws.c[i].toVector());
+    if (motions >= 2) finite = finite && allEntriesFinite(ws.a[i].toVector());
+    if (!finite) return Status::failure(InputError::NonFiniteResult);
+  }
+  return Status::success();
+}
+
+}  // namespace detail
 
 /// Fills ws.x_parent and ws.x_base for configuration q (dim dof).
 template <typename Scalar>
 Status forwardKinematics(const Model<Scalar>& model, Workspace<Scalar>& ws, const ConstVectorRef<Scalar>& q) {
   const Status s = detail::checkConfiguration(model, ws, q);
-  if (s.ok()) detail::positionSweep(model, ws, q);
-  return s;
+  if (!s.ok()) return s;
+  detail::positionSweep(model, ws, q);
+  return detail::checkKinematicsResult(model, ws, 0);
 }
 
 /// Also fills the body velocities ws.v and velocity-product accelerations ws.c.
@@ -215,7 +234,7 @@ Status forwardKinematics(const Model<Scalar>& model, Workspace<Scalar>& ws, cons
   if (!s.ok()) return s;
   detail::positionSweep(model, ws, q);
   detail::velocitySweep(model, ws, qd);
-  return s;
+  return detail::checkKinematicsResult(model, ws, 1);
 }
 
 /// Also fills the true body accelerations ws.a (gravity is not an acceleration here).
@@ -229,7 +248,7 @@ Status forwardKinematics(const Model<Scalar>& model, Workspace<Scalar>& ws, cons
   detail::positionSweep(model, ws, q);
   detail::velocitySweep(model, ws, qd);
   detail::accelerationSweep(model, ws, qdd);
-  return s;
+  return detail::checkKinematicsResult(model, ws, 2);
 }
 
 /// Pose of the body frame in the root frame (identity for the root body). Needs forwardKinematics.

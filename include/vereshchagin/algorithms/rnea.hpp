@@ -66,6 +66,7 @@ Status rnea(const Model<Scalar>& model, Workspace<Scalar>& ws, const ConstVector
     const BodyIndex p = model.parent(i);
     if (p != kRootBody) ws.f[p] += ws.x_parent[i] * ws.f[i];
   }
+  if (!detail::allEntriesFinite(tau)) return Status::failure(InputError::NonFiniteResult);
   return s;
 }
 

@@ -35,7 +35,9 @@ enum class InputError : std::uint8_t {
   ConstraintShape,         ///< item = set: no rows, or b's length differs from the number of directions
   NonFiniteConstraint,     ///< item = set, row = row: a direction or b entry is NaN or infinite
   /// item = body: its articulated inertia D is not positive, so the mass matrix is not positive
-  /// definite (only models built with non-physical inertias can get here); nothing is output.
+  /// definite (models built with non-physical inertias, or whose joints repeat one another's motion
+  /// with nothing of mass between them, such as two coaxial joints around a massless link); nothing
+  /// is output.
   IndefiniteMassMatrix,
   /// The results overflowed (finite but extreme inputs); the outputs are not valid.
   NonFiniteResult,
@@ -43,6 +45,9 @@ enum class InputError : std::uint8_t {
   /// count of their first call), carry different numbers of derivatives (expected = the first count
   /// met, actual = the other; algorithms/derivative_counts.hpp).
   DerivativeSize,
+  /// A ReferenceFrame or AccelerationKind that is none of the named values (an integer cast to the
+  /// enum); item = which wrench or constraint set, −1 for an argument.
+  UnknownFrame,
 };
 
 /// A short name for the error ("configuration size", ...).
@@ -70,6 +75,7 @@ inline const char* inputErrorName(InputError e) {
     case InputError::NonFiniteResult: return "non-finite result (overflow)";
     case InputError::DerivativeSize:
       return "AutoDiff derivative count differs (from the model's first call or between inputs: one model and solver per count)";
+    case InputError::UnknownFrame: return "unknown reference frame or acceleration kind (not one of the enum's values)";
   }
   return "?";
 }
@@ -108,6 +114,9 @@ inline std::string describe(const Status& s) {
       break;
     case InputError::NonFiniteWrench:
       if (s.item >= 0) add("wrench " + std::to_string(s.item));
+      break;
+    case InputError::UnknownFrame:
+      if (s.item >= 0) add("entry " + std::to_string(s.item));
       break;
     case InputError::IndefiniteMassMatrix:
       if (s.item >= 0) add("body " + std::to_string(s.item));

@@ -222,10 +222,16 @@ std::vector<int> rankByJoint(const HybridDynamics<Scalar, Policy>& solver) {
 
 }  // namespace detail
 
-/// The report of the last solver.compute(…, constraints) — pass the same constraints.
+/// The report of the last solver.compute(…, constraints) — pass the same constraints. Throws
+/// std::logic_error unless that compute succeeded (solver.solved()), and std::invalid_argument for
+/// other constraints than that compute's (their rows would be read against its state).
 template <typename Scalar, typename Policy>
 SingularityReport<Scalar> singularityReport(const HybridDynamics<Scalar, Policy>& solver,
                                             const AccelerationConstraints<Scalar>& constraints) {
+  if (!solver.solved())
+    throw std::logic_error("singularityReport: the solver's last compute() did not succeed, or none ran: no solution to report on");
+  if (!solver.isLastTask(constraints))
+    throw std::invalid_argument("singularityReport: the constraints are not those of the solver's last compute()");
   const int m = solver.constraintRows();
   const Policy& policy = solver.policy();
   SingularityReport<Scalar> r;

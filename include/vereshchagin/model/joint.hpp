@@ -39,6 +39,20 @@ inline const char* jointTypeName(JointType t) {
   return "?";
 }
 
+/// False for a value cast from an integer that names none of the types (the builder refuses it).
+inline bool isKnownJointType(JointType t) {
+  switch (t) {
+    case JointType::Revolute:
+    case JointType::Continuous:
+    case JointType::Prismatic:
+    case JointType::Fixed:
+    case JointType::Floating:
+    case JointType::Planar:
+    case JointType::Spherical: return true;
+  }
+  return false;
+}
+
 inline bool isMovable(JointType t) { return t != JointType::Fixed; }
 inline bool isRotational(JointType t) { return t == JointType::Revolute || t == JointType::Continuous; }
 /// Length of the joint's velocity (q̇, q̈, τ): 6, 3, 3, 1 or 0.

@@ -190,6 +190,10 @@ template <typename Scalar>
 void ModelBuilder<Scalar>::checkValues(const BuildOptions& options) const {
   using std::isfinite;
   for (const auto& jd : joints_) {
+    // A type cast from an integer: the algorithms would each read it differently (S = 0 here, a
+    // revolute-z joint there).
+    if (!isKnownJointType(jd.type))
+      throw ModelError("joint '" + jd.name + "': unknown joint type " + std::to_string(static_cast<int>(jd.type)));
     if (!detail::isFinite(jd.origin)) throw ModelError("joint '" + jd.name + "': origin is not finite");
     const Matrix3<Scalar> rtr = jd.origin.rotation().transpose() * jd.origin.rotation();
     if (!((rtr - Matrix3<Scalar>::Identity()).cwiseAbs().maxCoeff() < Scalar(1e-6)) ||
@@ -197,6 +201,8 @@ void ModelBuilder<Scalar>::checkValues(const BuildOptions& options) const {
       throw ModelError("joint '" + jd.name + "': origin rotation is not a proper rotation matrix");
     if (!isfinite(jd.rotor_inertia) || jd.rotor_inertia < Scalar(0))
       throw ModelError("joint '" + jd.name + "': rotor inertia must be finite and non-negative");
+    if (jd.type == JointType::Fixed && jd.rotor_inertia != Scalar(0))  // no body would carry it
+      throw ModelError("joint '" + jd.name + "': a fixed joint has no rotor inertia (it moves nothing)");
     if (jointVelocitySize(jd.type) == 1 || jd.type == JointType::Planar) {
       if (!jd.axis.allFinite()) throw ModelError("joint '" + jd.name + "': axis is not finite");
       if (!(jd.axis.norm() > Scalar(1e-12))) throw ModelError("joint '" + jd.name + "': axis is zero");
@@ -258,7 +264,14 @@ Model<Scalar> ModelBuilder<Scalar>::fill(const Topology& t, const std::vector<in
     m.link_index_[links_[l].name] = LinkIndex(nl);
     if (t.parent_joint[l] < 0) continue;  // the root
     JointDescription<Scalar> jd = joints_[t.parent_joint[l]];
-    if (jointVelocitySize(jd.type) == 1 || jd.type == JointType::Planar) jd.axis.normalize();
+    if (jointVelocitySize(jd.type) == 1 || jd.type == JointType::Planar) {
+      // The norm of an axis such as (0, 0, 1e200) overflows, and normalize() would then turn it into
+      // zero: such an axis is scaled by its largest entry first (only then, so that the axes of a
+      // model rebuilt from its own joints keep their bits).
+      using std::isfinite;
+      if (!isfinite(jd.axis.norm())) jd.axis /= jd.axis.cwiseAbs().maxCoeff();
+      jd.axis.normalize();
+    }
     const JointIndex nj(static_cast<int>(m.joints_.size()));
     m.joint_index_[jd.name] = nj;
     m.link_parent_joint_[nl] = nj;

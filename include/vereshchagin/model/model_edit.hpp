@@ -55,7 +55,18 @@ Model<Scalar> withRotorInertias(const Model<Scalar>& model, const Vector& d, con
     throw ModelError("rotor inertias: expected " + std::to_string(model.dof()) + " values, got " +
                      std::to_string(d.size()));
   std::vector<JointDescription<Scalar>> joints = model.jointDescriptions();
-  for (BodyIndex b(0); b < model.dof(); ++b) joints[model.jointOfBody(b)].rotor_inertia = Scalar(d[b]);
+  for (BodyIndex b(0); b < model.dof(); ++b) {
+    JointDescription<Scalar>& joint = joints[model.jointOfBody(b)];
+    // A joint of several DoF has several bodies: a value on any of them would be lost (each assignment
+    // overwrote the one before, and only the last was checked), so every one must be zero.
+    if (jointVelocitySize(joint.type) > 1) {
+      if (Scalar(d[b]) != Scalar(0))
+        throw ModelError("rotor inertias: entry " + std::to_string(b.value()) + " belongs to joint '" + joint.name +
+                         "', a " + jointTypeName(joint.type) + " joint: a rotor inertia applies to one-DoF joints only");
+      continue;
+    }
+    joint.rotor_inertia = Scalar(d[b]);
+  }
   ModelBuilder<Scalar> builder;
   for (const auto& l : model.linkDescriptions()) builder.addLink(l);
   for (const auto& j : joints) builder.addJoint(j);

@@ -35,6 +35,12 @@ enum class AccelerationKind {
   Classical,
 };
 
+/// False for a value cast from an integer that names none of the frames (the algorithms refuse it).
+constexpr bool isKnownFrame(ReferenceFrame f) {
+  return f == ReferenceFrame::Base || f == ReferenceFrame::Link || f == ReferenceFrame::BaseAligned;
+}
+constexpr bool isKnownKind(AccelerationKind k) { return k == AccelerationKind::Spatial || k == AccelerationKind::Classical; }
+
 /// "spatial" or "classical".
 inline const char* accelerationKindName(AccelerationKind k) {
   return k == AccelerationKind::Classical ? "classical" : "spatial";

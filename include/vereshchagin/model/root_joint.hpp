@@ -49,10 +49,22 @@ Model<Scalar> withRootJoint(const Model<Scalar>& model, RootJoint root, const Bu
     throw ModelError(std::string("a ") + rootJointName(root) + " root joint needs a new root link '" + world +
                      "', but the model already has a link of that name (its root link is '" + model.rootLinkName() +
                      "'); load it with a fixed base, or rename that link");
-  for (const auto& j : model.jointDescriptions())
+  // What is rigid with the root link: a root joint would move that alone.
+  Scalar root_mass(0);
+  for (LinkIndex l(0); l < model.linkCount(); ++l)
+    if (model.bodyOfLink(l) == kRootBody) root_mass += model.linkDescriptions()[l].inertia.mass();
+  for (const auto& j : model.jointDescriptions()) {
     if (j.name == joint)
       throw ModelError(std::string("a ") + rootJointName(root) + " root joint is named '" + joint +
                        "', but the model already has a joint of that name");
+    // Two bases in a row, with nothing of mass between them, repeat degrees of freedom: the mass
+    // matrix would be singular at every q.
+    if ((j.type == JointType::Floating || j.type == JointType::Planar) && root_mass == Scalar(0) &&
+        model.bodyOfLink(model.linkIndex(j.parent)) == kRootBody)
+      throw ModelError(std::string("a ") + rootJointName(root) + " root joint would repeat the degrees of freedom of joint '" +
+                       j.name + "', a " + jointTypeName(j.type) + " joint below the massless root link '" + j.parent +
+                       "'; the model already has a moving base");
+  }
   ModelBuilder<Scalar> builder;
   builder.addLink(world);
   for (const auto& l : model.linkDescriptions()) builder.addLink(l);

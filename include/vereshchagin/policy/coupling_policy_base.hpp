@@ -15,6 +15,7 @@
 
 #include <cassert>
 #include <cmath>
+#include <stdexcept>
 #include <type_traits>
 
 #include <Eigen/Cholesky>
@@ -41,7 +42,15 @@ class CouplingCore {
   /// The rank-one term's vector: a contiguous segment of any vector, not copied.
   using TermVector = Eigen::Ref<const VectorX<Scalar>>;
 
-  void setThresholds(const CouplingThresholds<Scalar>& t) { thresholds_ = t; }
+  /// Throws std::invalid_argument unless 0 ≤ lost < 1 and lost ≤ near_singular < 1: with a NaN every
+  /// comparison would fail and every task come out of rank 0, without an error.
+  void setThresholds(const CouplingThresholds<Scalar>& t) {
+    if (!(t.lost >= Scalar(0) && t.lost < Scalar(1)))
+      throw std::invalid_argument("CouplingThresholds: lost must be a relative threshold in [0, 1)");
+    if (!(t.near_singular >= t.lost && t.near_singular < Scalar(1)))
+      throw std::invalid_argument("CouplingThresholds: near_singular must be in [lost, 1)");
+    thresholds_ = t;
+  }
   const CouplingThresholds<Scalar>& thresholds() const { return thresholds_; }
   /// m, the number of constraint rows.
   int rows() const { return m_; }

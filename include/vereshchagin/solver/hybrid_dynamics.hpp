@@ -22,6 +22,8 @@
 
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -61,6 +63,22 @@ class HybridDynamics {
 
   /// The Status of the last compute.
   Status info() const { return status_; }
+  /// True when `constraints` are those of the last compute: the same sets in the same order, with the
+  /// same links, frames, kinds and directions (what the singularity report reads with the solver's state).
+  bool isLastTask(const AccelerationConstraints<Scalar>& constraints) const {
+    if (static_cast<int>(constraints.size()) != std::max(set_count_, 0) || constraintRowCount(constraints) != m_) return false;
+    for (int k = 0; k < set_count_; ++k) {
+      const auto& set = constraints[k];
+      const int begin = set_offset_[k];
+      if (set.link != layout_link_[k] || set.directions.cols() != layout_rows_[k] || set.frame != layout_frame_[k] ||
+          set.kind != layout_kind_[k] || !(set.directions == directions_.middleCols(begin, layout_rows_[k])))
+        return false;
+    }
+    return true;
+  }
+  /// True when the last compute succeeded (and one ran): only then do the outputs, couplingMatrix()
+  /// and the singularity report describe a solution.
+  bool solved() const { return solved_; }
   int constraintRows() const { return m_; }
   const Model<Scalar>& model() const { return model_; }
 
@@ -73,8 +91,14 @@ class HybridDynamics {
   const VectorX<Scalar>& tauConstraint() const { return tau_constraint_; }
   /// directions[k] · a − b[k] per row after solving (zero where the task is feasible).
   const ConstraintVector& unmet() const { return unmet_; }
-  /// The wrench constraint set `set` exerts on its link, −A ν_k, in that set's frame.
+  /// The wrench constraint set `set` exerts on its link, −A ν_k, in that set's frame. Throws
+  /// std::logic_error unless solved(), and std::out_of_range for a set the last compute did not
+  /// have (programming errors, as a link index past the end is for linkPose).
   Force<Scalar> constraintWrench(int set) const {
+    if (!solved_) throw std::logic_error("HybridDynamics::constraintWrench: the last compute() did not succeed, or none ran");
+    if (set < 0 || set >= set_count_)
+      throw std::out_of_range("HybridDynamics::constraintWrench: set " + std::to_string(set) + " out of range (the last " +
+                              "compute had " + std::to_string(std::max(set_count_, 0)) + " constraint sets)");
     const int begin = set_offset_[set];
     const int count = set_offset_[set + 1] - begin;
     return Force<Scalar>::fromVector(Vector6<Scalar>(-(directions_.middleCols(begin, count) * nu_.segment(begin, count))));
@@ -92,7 +116,8 @@ class HybridDynamics {
   Policy& policy() { return policy_; }
   /// The user's row index of internal column c (columns are sorted by body internally).
   int internalToUserColumn(int c) const { return column_user_[c]; }
-  /// L in the user's row order (allocates: for diagnostics and tests).
+  /// L in the user's row order (allocates: for diagnostics and tests). Throws std::logic_error
+  /// unless solved().
   MatrixX<Scalar> couplingMatrix() const;
   /// w_i = A_iᵀ S_i per joint (internal column order, zero outside the joint's subtree columns), and
   /// D_i per joint: the rank-one stream the policy saw.
@@ -124,6 +149,7 @@ class HybridDynamics {
   int m_;
   Policy policy_;
   Status status_;
+  bool solved_ = false;
   std::vector<BodyIndex> subtree_end_;
   std::vector<int> col_begin_, col_end_;
   // The constraint columns live in root coordinates for the whole call: a column belongs to one body
@@ -140,6 +166,8 @@ class HybridDynamics {
   int set_count_ = -1;                          // sets of the last layout (−1: none yet)
   std::vector<LinkIndex> layout_link_;          // link and row count of each set of the last layout
   std::vector<int> layout_rows_;
+  std::vector<ReferenceFrame> layout_frame_;    // frame and kind of each set of the last compute
+  std::vector<AccelerationKind> layout_kind_;
   ConstraintVector rhs_, b_spatial_, nu_internal_, nu_, unmet_;
   VectorX<Scalar> qdd_, tau_constraint_;
   std::vector<Force<Scalar>> body_constraint_force_;
@@ -182,6 +210,8 @@ HybridDynamics<Scalar, Policy>::HybridDynamics(const Model<Scalar>& model, int c
   set_offset_.assign(m_ + 1, 0);
   layout_link_.assign(m_, LinkIndex(0));
   layout_rows_.assign(m_, 0);
+  layout_frame_.assign(m_, ReferenceFrame::Base);
+  layout_kind_.assign(m_, AccelerationKind::Spatial);
   rhs_.setZero(m_);
   b_spatial_.setZero(m_);
   nu_internal_.setZero(m_);
@@ -200,6 +230,7 @@ Status HybridDynamics<Scalar, Policy>::compute(const ConstVectorRef<Scalar>& q, 
                                                const ConstVectorRef<Scalar>& tau, const Vector3<Scalar>& gravity,
                                                const LinkWrenches<Scalar>& wrenches,
                                                const AccelerationConstraints<Scalar>& constraints) noexcept {
+  solved_ = false;
   status_ = validate(q, qd, tau, gravity, wrenches, constraints);
   if (!status_.ok()) return status_;
   const int n = model_.dof();
@@ -224,9 +255,12 @@ Status HybridDynamics<Scalar, Policy>::compute(const ConstVectorRef<Scalar>& q, 
   } else {
     tau_constraint_.setZero();
   }
+  // An overflowed coupling matrix (rows of extreme size) has an infinite scaling: its rows would be
+  // classified as lost and ν come out finite, so the scaling is checked too.
   if (!detail::allEntriesFinite(qdd_) || !detail::allEntriesFinite(nu_) || !detail::allEntriesFinite(tau_constraint_) ||
-      !detail::allEntriesFinite(unmet_))
+      !detail::allEntriesFinite(unmet_) || (m_ > 0 && !detail::allEntriesFinite(policy_.scaling())))
     status_ = Status::failure(InputError::NonFiniteResult);
+  solved_ = status_.ok();
   return status_;
 }
 
@@ -244,6 +278,7 @@ Status HybridDynamics<Scalar, Policy>::validate(const ConstVectorRef<Scalar>& q,
     const int item = static_cast<int>(k);
     s = detail::checkLink(model_, set.link, item);
     if (!s.ok()) return s;
+    if (!isKnownFrame(set.frame) || !isKnownKind(set.kind)) return Status::failure(InputError::UnknownFrame, item);
     const int rows = static_cast<int>(set.directions.cols());
     if (rows == 0 || set.acceleration_energy.size() != rows)
       return Status::failure(InputError::ConstraintShape, item, -1, rows, static_cast<int>(set.acceleration_energy.size()));
@@ -314,6 +349,8 @@ void HybridDynamics<Scalar, Policy>::loadConstraints(const AccelerationConstrain
   for (int s = 0; s < set_count_; ++s) {
     const int k = set_order_[s];
     const auto& set = constraints[k];
+    layout_frame_[k] = set.frame;
+    layout_kind_[k] = set.kind;
     const BodyIndex body = model_.bodyOfLink(set.link);
     const Transform<Scalar> x = frameInBody(model_, ws_, set.link, set.frame);
     const Motion<Scalar> v = body == kRootBody ? Motion<Scalar>() : x.applyInverse(ws_.v[body]);
@@ -367,6 +404,9 @@ void HybridDynamics<Scalar, Policy>::inwardStep(BodyIndex i, const ConstVectorRe
   using Literal = typename Eigen::NumTraits<Scalar>::Literal;  // a plain number also for AutoDiff
   const Literal noise = Literal(32) * std::numeric_limits<Literal>::epsilon();
   const Scalar noise_squared = s_root.squaredNorm() * (noise * noise);
+  // Where the level itself overflows (rows of size 1e155 and more) nothing is taken for noise (w ≤ inf
+  // would always be): w is kept, and the coupling matrix it overflows makes the call NonFiniteResult.
+  const Literal largest = (std::numeric_limits<Literal>::max)();
   // e_c += cᵀ(A_c − (U/D) w_c) + w_c u/D, with cᵀ(U/D) taken out of the loop.
   const Scalar energy_factor = u_scaled - c_root.dot(u_over_d);
   // Column by column with fixed-size 6-vectors: a few packets each, where a dynamic-size product of
@@ -374,7 +414,8 @@ void HybridDynamics<Scalar, Policy>::inwardStep(BodyIndex i, const ConstVectorRe
   for (int c = cb; c < cb + cc; ++c) {
     auto column = unit_forces_.col(c);
     Scalar w_c = s_root.dot(column);
-    if (w_c * w_c <= noise_squared * column.squaredNorm()) zeroValue(w_c);
+    const Scalar level = noise_squared * column.squaredNorm();
+    if (w_c * w_c <= level && level <= largest) zeroValue(w_c);
     const Scalar e = c_root.dot(column) + w_c * energy_factor;
     matchDerivativeSize(energy_[c], e);  // AutoDiff: the zeros set by loadConstraints take e's size
     energy_[c] += e;
@@ -437,6 +478,8 @@ void HybridDynamics<Scalar, Policy>::residuals(const AccelerationConstraints<Sca
 
 template <typename Scalar, typename Policy>
 MatrixX<Scalar> HybridDynamics<Scalar, Policy>::couplingMatrix() const {
+  // Before a solution the policy holds no factor (or one of an earlier task), and the columns no layout.
+  if (!solved_) throw std::logic_error("HybridDynamics::couplingMatrix: the last compute() did not succeed, or none ran");
   typename Policy::Matrix internal(m_, m_);
   MatrixX<Scalar> user(m_, m_);
   if (m_ == 0) return user;
