@@ -42,9 +42,10 @@ LinkIndex resolveLink(const PyModel& m, py::handle link, const std::string& fiel
   }
   // An index (bool is an int in Python, but True is no link).
   if (py::isinstance<py::int_>(link) && !py::isinstance<py::bool_>(link)) {
-    const long long index = link.cast<long long>();
-    if (index < 0 || index >= m.model.linkCount())
-      throwKey(field + ": link index " + std::to_string(index) + " out of range (the model has " +
+    int overflow = 0;  // an index beyond long long (2**70) is out of range too, not a failed cast
+    const long long index = PyLong_AsLongLongAndOverflow(link.ptr(), &overflow);
+    if (overflow != 0 || index < 0 || index >= m.model.linkCount())
+      throwKey(field + ": link index " + std::string(py::str(link)) + " out of range (the model has " +
                std::to_string(m.model.linkCount()) + " links)");
     return LinkIndex(static_cast<int>(index));
   }
@@ -63,6 +64,32 @@ AccelerationKind kindFromName(const std::string& name, const std::string& field)
   throwValue(field + ": unknown acceleration '" + name + "' (expected spatial or classical)");
 }
 
+DoubleArray realArray(py::handle obj, const std::string& field) {
+  // numpy's forced cast would drop an imaginary part (with only a warning) and turn booleans and
+  // numeric strings into numbers: those are refused by their dtype first. A str itself is no array
+  // (the callers say "got str").
+  if (py::isinstance<py::str>(obj) || py::isinstance<py::bytes>(obj)) return py::reinterpret_steal<DoubleArray>(py::handle());
+  const py::array raw = py::array::ensure(obj);
+  if (raw) {
+    const char kind = raw.dtype().kind();
+    if (kind != 'f' && kind != 'i' && kind != 'u' && kind != 'O')
+      throw py::type_error(field + ": expected real numbers, got an array of " + std::string(py::str(raw.dtype())));
+  }
+  return DoubleArray::ensure(raw ? py::handle(raw) : obj);
+}
+
+double numberArg(py::handle obj, const std::string& field) {
+  const bool number = (PyFloat_Check(obj.ptr()) || PyLong_Check(obj.ptr()) || PyNumber_Check(obj.ptr())) &&
+                      !PyBool_Check(obj.ptr()) && !PyComplex_Check(obj.ptr()) && !py::isinstance<py::str>(obj);
+  if (!number) throw py::type_error(field + ": expected a number, got " + typeName(obj));
+  const double x = PyFloat_AsDouble(obj.ptr());
+  if (x == -1.0 && PyErr_Occurred()) {  // an int too large for a double, or a number-like that is none
+    PyErr_Clear();
+    throwValue(field + ": not a finite number (too large for a double)");
+  }
+  return x;
+}
+
 DoubleArray vectorArg(py::handle obj, const char* field, Eigen::Index n, const char* what) {
   // The common case first, without numpy's conversion machinery: already a float64 C-contiguous array.
   if (DoubleArray::check_(obj)) {
@@ -71,7 +98,7 @@ DoubleArray vectorArg(py::handle obj, const char* field, Eigen::Index n, const c
   }
   const std::string expected = "an array of " + count(n, "number");
   if (obj.is_none()) throwValue(std::string(field) + ": expected " + expected + ", got None");
-  DoubleArray a = DoubleArray::ensure(obj);
+  DoubleArray a = realArray(obj, field);
   if (!a) throwValue(std::string(field) + ": expected " + expected + ", got " + typeName(obj));
   if (a.ndim() != 1) throwValue(std::string(field) + ": expected " + expected + ", got an array of shape " + shapeText(a));
   if (a.size() != n)
@@ -89,7 +116,7 @@ Vector3<double> gravityArg(py::handle obj) {
   bool direct = tuple || list;
   for (int k = 0; direct && k < 3; ++k) {
     PyObject* item = tuple ? PyTuple_GET_ITEM(obj.ptr(), k) : PyList_GET_ITEM(obj.ptr(), k);
-    direct = PyFloat_Check(item) || PyLong_Check(item);
+    direct = (PyFloat_Check(item) || PyLong_Check(item)) && !PyBool_Check(item);
     if (direct) g[k] = PyFloat_AsDouble(item);
     if (direct && PyErr_Occurred()) {  // an int too large for a double
       PyErr_Clear();

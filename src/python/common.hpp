@@ -64,6 +64,13 @@ LinkIndex resolveLink(const PyModel& m, py::handle link, const std::string& fiel
 ReferenceFrame frameFromName(const std::string& name, const std::string& field);
 AccelerationKind kindFromName(const std::string& name, const std::string& field);
 
+/// obj as a C-contiguous float64 array, or a null handle when numpy cannot convert it; TypeError
+/// "<field>: expected real numbers, ..." for complex, boolean and string arrays.
+DoubleArray realArray(py::handle obj, const std::string& field);
+/// A Python number (int or float, not bool, complex or str) as a double: TypeError naming `field`
+/// for anything else, ValueError for an int too large for a double.
+double numberArg(py::handle obj, const std::string& field);
+
 /// A 1-D array of exactly n numbers ("<field>: expected 7 numbers, got 5 (...)"); finiteness is left
 /// to the algorithms, whose Status names the entry. `what` is the parenthesis after the count.
 DoubleArray vectorArg(py::handle obj, const char* field, Eigen::Index n, const char* what);

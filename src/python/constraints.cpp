@@ -23,7 +23,7 @@ std::string shapeOf(const py::array& a) {
 
 Matrix6X<double> directionsArg(py::handle obj) {
   const char* expected = "expected an array of shape (6, m): one column [fx, fy, fz, nx, ny, nz] per direction";
-  DoubleArray a = obj.is_none() ? DoubleArray() : DoubleArray::ensure(obj);
+  DoubleArray a = obj.is_none() ? DoubleArray() : realArray(obj, "directions");
   if (!a) throwValue(std::string("directions: ") + expected + ", got " + Py_TYPE(obj.ptr())->tp_name);
   Matrix6X<double> d;
   if (a.ndim() == 1 && a.shape(0) == 6) {

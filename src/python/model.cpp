@@ -7,7 +7,6 @@
 // the triples the model stores (mass, centre of mass, inertia about it) survive bit for bit.
 
 #include <cmath>
-#include <filesystem>
 
 #include "common.hpp"
 
@@ -49,7 +48,7 @@ ModelPtr fromUrdf(py::handle source, bool allow_nonphysical_inertia, py::handle 
                            std::string(Py_TYPE(rotor_inertia.ptr())->tp_name));
     for (const auto& item : rotor_inertia.cast<py::dict>()) {
       const std::string joint = py::str(item.first);
-      const double d = item.second.cast<double>();
+      const double d = numberArg(item.second, "rotor_inertia['" + joint + "']");
       if (!std::isfinite(d)) throwValue("rotor_inertia['" + joint + "']: not a finite number (" + numberText(d) + ")");
       options.rotor_inertia[joint] = d;
     }
@@ -70,8 +69,7 @@ ModelPtr fromUrdf(py::handle source, bool allow_nonphysical_inertia, py::handle 
     Model<double> model = is_path ? loadUrdfFile(text, options) : loadUrdfString(text, options);
     return std::make_shared<PyModel>(std::move(model), name, options.build.require_physical_inertia);
   } catch (const UrdfError& e) {
-    std::error_code ec;
-    if (is_path && !std::filesystem::exists(text, ec)) {
+    if (is_path && e.message() == "file not found") {  // (a path that cannot be accessed is not that)
       PyErr_SetString(PyExc_FileNotFoundError, e.what());  // "<path>: file not found"
       throw py::error_already_set();
     }
@@ -85,7 +83,10 @@ ModelPtr fromUrdf(py::handle source, bool allow_nonphysical_inertia, py::handle 
 ModelPtr derived(const PyModel& m, Model<double> part, std::string description) {
   auto out = std::make_shared<PyModel>(std::move(part), m.source, m.physical);
   out->description = std::move(description);
-  auto links = std::make_shared<std::set<std::string>>();
+  // The links of every model it was cut from, so that a link of the file is "not part of" a part of
+  // a part too, not "unknown".
+  auto links = m.parent_links ? std::make_shared<std::set<std::string>>(*m.parent_links)
+                              : std::make_shared<std::set<std::string>>();
   for (LinkIndex l(0); l < m.model.linkCount(); ++l) links->insert(m.model.linkName(l));
   out->parent_links = std::move(links);
   return out;
@@ -168,6 +169,7 @@ py::array_t<double> integrateOf(PyModel& m, py::handle q_obj, py::handle v_obj, 
   StatusContext c = contextOf(m);
   c.q = q.data();
   c.qd = v.data();
+  c.names.qd = "v";
   if (!s.ok()) throwStatus(s, c);
   return toArray(out);
 }
@@ -177,7 +179,14 @@ py::array_t<double> differenceOf(PyModel& m, py::handle q0_obj, py::handle q1_ob
   const DoubleArray q1 = vectorArg(q1_obj, "q1", m.model.nq(), configurationWhat(m.model));
   VectorX<double> out(m.model.nv());
   const Status s = difference(m.model, mapVector(q0), mapVector(q1), out);
-  if (!s.ok()) throwStatus(s, contextOf(m));
+  if (!s.ok()) {
+    // The Status does not say which configuration is wrong: the message names the one that is.
+    StatusContext c = contextOf(m);
+    const bool first = !detail::checkConfigurationVector(m.model, mapVector(q0)).ok();
+    c.q = first ? q0.data() : q1.data();
+    c.names.q = first ? "q0" : "q1";
+    throwStatus(s, c);
+  }
   return toArray(out);
 }
 
@@ -417,9 +426,10 @@ void bindModel(py::module_& m) {
             }
             const BodyIndex b = p.model.bodyOfJoint(j);
             if (!b.isValid()) throwKey("joint: joint '" + name + "' is fixed (it has no entry in q)");
-            return b.value();
+            // Its entry of q, which on a floating or planar base is not its entry of qd (the body).
+            return p.model.configurationIndexOfJoint(j);
           },
-          py::arg("name"), "the entry of q that a movable joint moves")
+          py::arg("name"), "the (first) entry of q that a movable joint moves")
       .def("chain", &chain, py::arg("root"), py::arg("tip"),
            "The chain root -> tip as a new model (the task file's root and tip).")
       .def("on_base", &onBase, py::arg("base"),

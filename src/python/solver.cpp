@@ -241,7 +241,7 @@ DoubleArray statesArg(py::handle obj, const char* field, py::ssize_t states, int
   const std::string expected = states < 0 ? "(N, " + std::to_string(n) + ")"
                                           : "(" + std::to_string(states) + ", " + std::to_string(n) + ") like Q";
   if (obj.is_none()) throwValue(std::string(field) + ": expected an array of shape " + expected + ", got None");
-  DoubleArray a = DoubleArray::ensure(obj);
+  DoubleArray a = realArray(obj, field);
   if (!a) throwValue(std::string(field) + ": expected an array of shape " + expected + ", got " + Py_TYPE(obj.ptr())->tp_name);
   const bool ok = a.ndim() == 2 && a.shape(1) == n && (states < 0 || a.shape(0) == states);
   if (!ok) {

@@ -75,6 +75,14 @@ def test_unknown_links(kuka, solver):
     with pytest.raises(KeyError) as e:
         solver.solve(Z, Z, Z, GRAVITY, [hold_still()], wrenches=[vs.Wrench(42, "link", np.zeros(6))])
     assert message(e) == "wrenches[0].link: link index 42 out of range (the model has 8 links)"
+    # A part of a part still knows the file's links (it said "unknown link 'tool0' (not in kuka_lwr.urdf)").
+    wrist = kuka.chain("link_2", "link_7")
+    with pytest.raises(KeyError) as e:
+        wrist.fk(np.zeros(5), "tool0")
+    assert message(e) == "link: link 'tool0' is not part of the chain 'link_2' -> 'link_7'"
+    with pytest.raises(KeyError) as e:
+        kuka.subtree("link_3").on_base("planar").fk(np.zeros(7), "link_1")
+    assert message(e).startswith("link: link 'link_1' is not part of ")
     with pytest.raises(KeyError, match="link: unknown link 'hand'"):
         kuka.jacobian(Z, "hand", "base")
     with pytest.raises(KeyError, match="root: unknown link 'pelvis'"):
@@ -208,3 +216,118 @@ def test_indefinite_mass_matrix_is_reported():
     assert message(e) == "state 0: " + expected
     with pytest.raises(ValueError, match="the mass matrix is not positive definite"):
         model.aba(np.zeros(2), np.zeros(2), np.zeros(2))
+
+
+# --- overflow, numbers that are not real, arguments named right ------------------------------------------------
+
+OVERFLOW = "the results are not finite numbers: the task's values are too extreme to solve"
+
+
+def two_link_urdf(origin="0.3 0 0", axis="0 0 1"):
+    inertial = ("<inertial><mass value='1'/><origin xyz='0.1 0 0'/>"
+                "<inertia ixx='0.01' iyy='0.01' izz='0.01' ixy='0' ixz='0' iyz='0'/></inertial>")
+    limit = "<limit lower='-3' upper='3' effort='10' velocity='1'/>"
+    return (f"<robot name='two'><link name='base'/><link name='l1'>{inertial}</link><link name='l2'>{inertial}</link>"
+            f"<joint name='j1' type='revolute'><parent link='base'/><child link='l1'/><axis xyz='0 0 1'/>{limit}</joint>"
+            f"<joint name='j2' type='revolute'><parent link='l1'/><child link='l2'/><origin xyz='{origin}'/>"
+            f"<axis xyz='{axis}'/>{limit}</joint></robot>")
+
+
+def test_overflowing_algorithms_are_reported_not_returned(kuka):
+    # Before, rnea, crba and integrate returned inf or NaN here, and aba blamed the inertias.
+    for call in (lambda: kuka.rnea(Z, Z, np.full(7, 1e308)), lambda: kuka.rnea(Z, np.full(7, 1e200), Z),
+                 lambda: kuka.integrate(Z, np.full(7, 1e308), 1e308)):
+        with pytest.raises(ValueError) as e:
+            call()
+        assert message(e) == OVERFLOW
+    far = vs.Model.from_urdf(two_link_urdf(origin="1e300 0 0"))
+    for call in (lambda: far.crba([0.3, 0.5]), lambda: far.aba([0.3, 0.5], [0, 0], [0, 0])):
+        with pytest.raises(ValueError) as e:
+            call()
+        assert message(e) == OVERFLOW
+
+
+def test_overflowing_directions_are_not_a_singular_task(kuka):
+    # The coupling matrix overflows: before, its row was dropped as lost and the solve "succeeded".
+    big = vs.Constraint("link_7", "base", "spatial", np.array([1e300, 0, 0, 0, 0, 0]), [1.0])
+    with pytest.raises(ValueError) as e:
+        vs.HybridDynamics(kuka, 1).solve(REGULAR_Q, Z, Z, GRAVITY, [big])
+    assert message(e) == OVERFLOW
+
+
+def test_an_axis_whose_norm_overflows_is_a_direction():
+    # (0, 0, 1e200) used to be normalised to zero: M = 0 and a Jacobian of zeros, without an error.
+    big, unit = vs.Model.from_urdf(two_link_urdf(axis="0 0 1e200")), vs.Model.from_urdf(two_link_urdf())
+    q = np.array([0.3, 0.5])
+    assert np.array_equal(big.crba(q), unit.crba(q))
+    assert np.array_equal(big.jacobian(q, "l2", "base"), unit.jacobian(q, "l2", "base"))
+
+
+@pytest.mark.parametrize("bad,dtype", [(np.full(7, 1 + 2j), "complex128"), (np.ones(7, dtype=bool), "bool"),
+                                       (["1"] * 7, "<U1")])
+def test_arrays_that_are_not_real_numbers_are_refused(kuka, solver, bad, dtype):
+    # numpy's cast would drop the imaginary part (with a warning only) or read booleans and strings as numbers.
+    with pytest.raises(TypeError) as e:
+        kuka.aba(bad, Z, Z)
+    assert message(e) == f"q: expected real numbers, got an array of {dtype}"
+    with pytest.raises(TypeError) as e:
+        vs.Constraint("link_7", "base", "spatial", np.resize(np.asarray(bad), 6))
+    assert message(e) == f"directions: expected real numbers, got an array of {dtype}"
+    with pytest.raises(TypeError) as e:
+        solver.solve_batch(np.resize(np.asarray(bad), (3, 7)), None, None, GRAVITY, [hold_still()])
+    assert message(e) == f"Q: expected real numbers, got an array of {dtype}"
+    with pytest.raises(TypeError, match=r"^gravity: expected real numbers, got an array of bool$"):
+        solver.solve(Z, Z, Z, (True, False, False), [hold_still()])
+    # Integers are numbers.
+    assert np.array_equal(kuka.aba(np.zeros(7, dtype=np.int32), Z, Z), kuka.aba(Z, Z, Z))
+
+
+def test_huge_integers_and_wrong_types_name_their_field(kuka, solver):
+    huge = 2**70
+    with pytest.raises(KeyError) as e:
+        kuka.fk(Z, huge)
+    assert message(e) == f"link: link index {huge} out of range (the model has 8 links)"
+    with pytest.raises(KeyError) as e:
+        kuka.link_name(2**64)
+    assert message(e) == f"link: link index {2**64} out of range (the model has 8 links)"
+    with pytest.raises(KeyError) as e:
+        solver.solve(Z, Z, Z, GRAVITY, [vs.Constraint(huge, "base", "spatial", np.eye(6))])
+    assert message(e) == f"constraints[0].link: link index {huge} out of range (the model has 8 links)"
+    for value, error, text in (("x", TypeError, "expected a number, got str"), (None, TypeError, "expected a number, got NoneType"),
+                               (True, TypeError, "expected a number, got bool"),
+                               (2**1100, ValueError, "not a finite number (too large for a double)")):
+        with pytest.raises(error) as e:
+            vs.Model.from_urdf(robot("kuka_lwr.urdf"), rotor_inertia={"joint_a1": value})
+        assert message(e) == f"rotor_inertia['joint_a1']: {text}"
+    # A numpy number is a number: its rotor inertia lands on joint_a1's diagonal entry of M.
+    with_rotor = vs.Model.from_urdf(robot("kuka_lwr.urdf"), rotor_inertia={"joint_a1": np.float32(0.5)})
+    bare = vs.Model.from_urdf(robot("kuka_lwr.urdf"))
+    assert abs(with_rotor.crba(REGULAR_Q)[0, 0] - bare.crba(REGULAR_Q)[0, 0] - 0.5) < 1e-12
+
+
+def test_integrate_and_difference_name_the_argument_that_is_wrong():
+    flyer = vs.Model.from_urdf(robot("planar_2r.urdf"), root_joint="floating")
+    q0 = flyer.neutral_configuration()
+    q1 = q0.copy()
+    q1[0] = np.nan
+    with pytest.raises(ValueError) as e:
+        flyer.difference(q0, q1)
+    assert message(e) == "q1[0]: not a finite number (nan)"
+    with pytest.raises(ValueError) as e:
+        flyer.difference(q1, q0)
+    assert message(e) == "q0[0]: not a finite number (nan)"
+    q1 = q0.copy()
+    q1[3] = 2.0  # the quaternion (2, 0, 0, 0)
+    with pytest.raises(ValueError, match=r"^q1\[3:7\]: the quaternion \(qw, qx, qy, qz\) has norm 2.0: "):
+        flyer.difference(q0, q1)
+    v = np.zeros(flyer.nv)
+    v[2] = np.inf
+    with pytest.raises(ValueError) as e:
+        flyer.integrate(q0, v, 0.1)
+    assert message(e) == "v[2]: not a finite number (inf)"
+
+
+def test_a_urdf_path_with_a_nul_is_refused():
+    # The file system would read the path up to the NUL: another file than the one named.
+    with pytest.raises(ValueError, match="the path contains a NUL character$"):
+        vs.Model.from_urdf(robot("kuka_lwr.urdf") + "\0junk")

@@ -47,6 +47,9 @@ def test_sizes_names_and_loader_option():
     assert loaded.configuration_names[:7] == ["root_joint." + c for c in ("x", "y", "z", "qw", "qx", "qy", "qz")]
     assert loaded.joint_names[:6] == ["root_joint." + c for c in ("vx", "vy", "vz", "wx", "wy", "wz")]
     assert loaded.link_names[0] == "world"
+    # joint_index is the joint's entry of q (it returned the entry of qd: 6, which is root_joint.qz in q).
+    assert loaded.joint_index("joint_a1") == loaded.configuration_names.index("joint_a1") == 7
+    assert loaded.joint_index("root_joint") == 0
     planar = vs.Model.from_urdf(robot("kuka_lwr.urdf"), root_joint="planar")
     assert (planar.nq, planar.nv) == (10, 10)
     mobile = vs.Model.from_urdf(robot("kuka_lwr_mobile.urdf"))
