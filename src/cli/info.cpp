@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <string>
 
+#include "cli_error.hpp"
 #include "commands.hpp"
 #include "robot.hpp"
 #include "text_util.hpp"
@@ -115,7 +116,7 @@ int infoCommand(const std::string& urdf_path, bool allow_nonphysical_inertia, Ro
   linkTable(out, model);
   jointTable(out, model);
   std::fwrite(out.text().data(), 1, out.text().size(), stdout);
-  return std::fflush(stdout) == 0 ? 0 : 1;
+  return outputStatus();
 }
 
 }  // namespace vereshchagin::cli

@@ -90,16 +90,17 @@ int run(const std::vector<std::string>& args) {
   const std::vector<std::string> rest(args.begin() + 1, args.end());
   if (command == "--help" || command == "-h" || command == "help") {
     std::fputs(kUsage, stdout);
-    return 0;
+    return outputStatus();
   }
   if (command == "--version") {
     if (!rest.empty()) throw UsageError("--version takes no arguments");
     std::printf("vereshchagin %s\n", VERESHCHAGIN_VERSION_STRING);
-    return 0;
+    return outputStatus();
   }
   if (command == "demo" || command == "spatial") {
     if (!rest.empty()) throw UsageError(command + " takes no arguments");
-    return command == "demo" ? demoCommand() : spatialCommand();
+    const int status = command == "demo" ? demoCommand() : spatialCommand();
+    return status != 0 ? status : outputStatus();
   }
   if (command == "solve" || command == "info") {
     const bool solve = command == "solve";

@@ -3,7 +3,10 @@
 
 #include <cstdio>
 #include <iostream>
+#include <new>
 #include <stdexcept>
+
+#include <unistd.h>
 
 #include "cli_error.hpp"
 #include "commands.hpp"
@@ -243,10 +246,27 @@ SolveResult solveTask(const Task& task, const Model<double>& full, const SolveOp
   r.constraints = task.constraints;
   const PolicyKind policy = options.policy ? *options.policy : task.policy.value_or(PolicyKind::Svd);
   r.policy = policyKindName(policy);
-  switch (policy) {
-    case PolicyKind::Svd: solveWith<Svd<double>>(p, task, options.urdf_path, r); break;
-    case PolicyKind::Ldlt: solveWith<LdltRankOne<double>>(p, task, options.urdf_path, r); break;
-    case PolicyKind::Rrqr: solveWith<Rrqr<double>>(p, task, options.urdf_path, r); break;
+  // The solver holds several m × m matrices (at least five, for every policy): a task whose rows need more
+  // than the machine's memory is refused before anything is allocated (with memory overcommitted, the
+  // allocation could succeed and filling it end in the out-of-memory killer).
+  const double rows = constraintRowCount(p.constraints);
+  const double needed = 5.0 * 8.0 * rows * rows;
+  const double memory = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGESIZE));
+  if (memory > 0 && needed > memory)
+    failInput(task.source, "constraints",
+              format("%.0f rows in total: the solver's m x m matrices would need %.3g GB, more than this machine's %.3g GB",
+                     rows, needed / 1e9, memory / 1e9));
+  try {
+    switch (policy) {
+      case PolicyKind::Svd: solveWith<Svd<double>>(p, task, options.urdf_path, r); break;
+      case PolicyKind::Ldlt: solveWith<LdltRankOne<double>>(p, task, options.urdf_path, r); break;
+      case PolicyKind::Rrqr: solveWith<Rrqr<double>>(p, task, options.urdf_path, r); break;
+    }
+  } catch (const std::bad_alloc&) {
+    // The solver holds m × m matrices: a task of 10⁵ rows needs more memory than there is.
+    failInput(task.source, "constraints",
+              std::to_string(constraintRowCount(p.constraints)) + " rows in total: not enough memory for the solver (its coupling "
+              "matrices are m x m)");
   }
   return r;
 }
@@ -255,7 +275,7 @@ int solveCommand(const SolveOptions& options) {
   const SolveResult r = solveTask(options);
   const std::string out = options.format == OutputFormat::Json ? resultToJson(r) : resultToText(r);
   std::fwrite(out.data(), 1, out.size(), stdout);
-  return std::fflush(stdout) == 0 ? 0 : 1;
+  return outputStatus();
 }
 
 }  // namespace vereshchagin::cli

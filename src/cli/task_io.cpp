@@ -8,7 +8,9 @@
 
 #include "task_io.hpp"
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
@@ -390,7 +392,7 @@ Task readTaskFile(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) failInput(path, "", "is a directory, not a task file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) failInput(path, "", "cannot open the task file");
+  if (!in) failInput(path, "", std::string("cannot open the task file (") + std::strerror(errno) + ")");
   std::string text;
   try {
     text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
@@ -458,7 +460,7 @@ std::string resultToJson(const SolveResult& r) {
   j["singularity"] = std::move(sing);
   // Extensions, only for a model with multi-DoF joints or a moving base: fixed-base results keep
   // exactly their fields.
-  if (r.base != "fixed" || r.configuration_names != r.joints) {
+  if (r.base != "fixed" || r.movable_joints.size() != r.joints.size() || r.configuration_names != r.joints) {
     j["base"] = r.base;
     j["configuration"] = r.configuration_names;
     j["movable_joints"] = r.movable_joints;

@@ -12,6 +12,7 @@
 #include "vereshchagin/io/urdf.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -20,6 +21,7 @@
 #include <mutex>
 #include <set>
 #include <sstream>
+#include <system_error>
 #include <utility>
 #include <vector>
 
@@ -209,6 +211,9 @@ ElementOrder scanElementOrder(const std::string& source, const std::string& xml)
   doc.Parse(xml.c_str());
   if (doc.Error()) {
     std::ostringstream os;
+    // TinyXML calls a document without any element "empty", also when it holds other text.
+    if (doc.ErrorId() == TiXmlBase::TIXML_ERROR_DOCUMENT_EMPTY && xml.find_first_not_of(" \t\r\n") != std::string::npos)
+      throw UrdfError(source, "not an XML document: no element found (is this a URDF file?)");
     os << "XML parse error: " << doc.ErrorDesc();
     if (doc.ErrorRow() > 0) os << " (line " << doc.ErrorRow() << ", column " << doc.ErrorCol() << ")";
     throw UrdfError(source, os.str());
@@ -353,12 +358,18 @@ Model<double> loadUrdfString(const std::string& xml, const UrdfOptions& options)
 }
 
 Model<double> loadUrdfFile(const std::string& path, const UrdfOptions& options) {
+  // The file system would read the path only up to the NUL, which is another file.
+  const std::size_t nul = path.find('\0');
+  if (nul != std::string::npos) throw UrdfError(path.substr(0, nul) + "\\0...", "the path contains a NUL character");
   std::error_code ec;
   const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  // A path that cannot be looked at (a directory without permission, a name too long) is not "not found".
+  if (ec && ec != std::errc::no_such_file_or_directory && ec != std::errc::not_a_directory)
+    throw UrdfError(path, "cannot access the file (" + ec.message() + ")");
   if (!std::filesystem::exists(status)) throw UrdfError(path, "file not found");
   if (std::filesystem::is_directory(status)) throw UrdfError(path, "is a directory, not a URDF file");
   std::ifstream in(path, std::ios::in | std::ios::binary);
-  if (!in) throw UrdfError(path, "cannot open the file for reading");
+  if (!in) throw UrdfError(path, std::string("cannot open the file for reading (") + std::strerror(errno) + ")");
   std::ostringstream contents;
   contents << in.rdbuf();
   if (in.bad()) throw UrdfError(path, "error while reading the file");

@@ -51,6 +51,13 @@ cli_test(usage.argument_count ARGS solve ${kuka} EXIT 2 STDERR_HAS "solve takes 
 cli_test(usage.bad_policy_flag ARGS solve ${kuka} ${tasks}/kuka_singular.json --policy qr EXIT 2
          STDERR_HAS "--policy: unknown policy 'qr'" STDOUT_EMPTY)
 cli_test(help ARGS --help EXIT 0 STDOUT_HAS "usage: vereshchagin solve ROBOT.urdf TASK.json" "vereshchagin info" "exit status")
+# Output that cannot be written (a full disk) is exit status 1 for every command, not 0.
+foreach(command --help --version demo spatial "info ${kuka}" "solve ${kuka} ${tasks}/kuka_feasible.json")
+  string(MAKE_C_IDENTIFIER "${command}" id)
+  add_test(NAME cli.output_lost.${id}
+           COMMAND sh -c "\"$0\" ${command} > /dev/full; test $? -eq 1" $<TARGET_FILE:vereshchagin_cli>
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endforeach()
 
 # --- demo and info ---------------------------------------------------------------------------------
 # Both scenarios: the KUKA LWR stretched (one set, three directions lost), then the two-armed torso, a
@@ -97,6 +104,10 @@ cli_test(solve.kuka_singular_text ARGS solve ${kuka} ${tasks}/kuka_singular.json
                     "rank by joint" "joint_a7")
 # Floating and planar bases (docs/task-format.md, "The base"): q, qd and tau lengths, the names of
 # every coordinate, rank_by_joint per movable joint (the base once), and what each base gives back.
+# A planar joint of the URDF is a multi-DoF joint too: the extensions name the entries of q and the joints.
+cli_test(solve.urdf_planar_joint_extensions ARGS solve robots/kuka_lwr_mobile.urdf ${tasks}/empty.json EXIT 0
+         JSON "base = fixed" "movable_joints # 8" "movable_joints.0 = base_planar" "configuration # 10"
+              "configuration.0 = base_planar.x")
 cli_test(solve.kuka_floating_base ARGS solve ${kuka} ${tasks}/kuka_floating_stretched.json EXIT 0
          JSON "base = floating" "joints # 13" "joints.0 = root_joint.vx" "joints.5 = root_joint.wz" "joints.6 = joint_a1"
               "configuration # 14" "configuration.3 = root_joint.qw" "configuration.7 = joint_a1" "movable_joints # 8"
@@ -189,6 +200,22 @@ cli_bad_task(unknown_acceleration "constraints[0].acceleration: unknown accelera
 cli_bad_task(unknown_policy "policy: unknown policy 'qr'")
 cli_bad_task(invalid_json "invalid JSON at line 3, column 17")
 cli_bad_task(duplicate_key "q: given twice")
+# A rotor inertia on a body of the free-flyer was dropped without a word (only the last entry was checked).
+cli_bad_task(rotor_inertia_on_floating_base "rotor_inertia: rotor inertias: entry 0 belongs to joint 'root_joint', a floating joint")
+# A file that is no XML at all, and a URDF path the file system refuses (a name longer than 255 bytes):
+# they were "Error document empty" and "file not found".
+cli_test(error.urdf_not_xml ARGS info ${tasks}/kuka_feasible.json EXIT 2
+         STDERR_HAS "${tasks}/kuka_feasible.json: not an XML document: no element found (is this a URDF file?)" STDERR_ONE_LINE STDOUT_EMPTY)
+string(REPEAT "x" 300 long_name)
+cli_test(error.urdf_name_too_long ARGS info robots/${long_name}.urdf EXIT 2
+         STDERR_HAS "${long_name}.urdf: cannot access the file (File name too long)" STDERR_ONE_LINE STDOUT_EMPTY)
+# 100,000 rows: refused before the solver allocates 400 GB (it was an internal error, std::bad_alloc).
+add_test(NAME cli.error.rows_beyond_memory
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rows_beyond_memory.sh $<TARGET_FILE:vereshchagin_cli> ${PROJECT_SOURCE_DIR})
+# A NUL in a name is shown, not the end of the message (what() is a C string).
+cli_bad_task(nul_in_name "root: unknown link 'a\\u0000b' (not in ${kuka})")
+# Rows of size 1e300 overflow the coupling matrix: an overflow, not a singular task (it said rank 0).
+cli_bad_task(overflowing_direction "the results are not finite numbers: the task's values are too extreme to solve")
 cli_test(error.missing_task_file ARGS solve ${kuka} ${tasks}/no_such_task.json EXIT 2
          STDERR_HAS "${tasks}/no_such_task.json: cannot open" STDERR_ONE_LINE STDOUT_EMPTY)
 # Non-physical models the opt-out loads: a joint moving nothing is still refused, and an indefinite

@@ -491,6 +491,9 @@ TEST(urdf_malformed, FileNotFoundNamesTheFile) {
   EXPECT_EQ(msg, path + ": file not found");
   const std::string dir = robotPath("malformed");
   EXPECT_CONTAINS(errorOf([&] { loadUrdfFile(dir); }), dir + ": is a directory");
+  // A path with a NUL: the file system would open the file named by what comes before it.
+  const std::string with_nul = robotPath("kuka_lwr.urdf") + std::string(1, '\0') + "junk";
+  EXPECT_EQ(errorOf([&] { loadUrdfFile(with_nul); }), robotPath("kuka_lwr.urdf") + "\\0...: the path contains a NUL character");
 }
 
 // ---------------------------------------------------------------------------------------------------
