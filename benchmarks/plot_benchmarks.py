@@ -17,10 +17,13 @@ import math
 import os
 import sys
 
-import matplotlib
+try:  # only the figures need it: --merge and --builds run without
+    import matplotlib
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt  # noqa: E402
+except ImportError:
+    plt = None
 
 POLICIES = ["Svd", "LdltRankOne", "Rrqr"]
 STYLE = {
@@ -62,12 +65,23 @@ class Row:
         return (self.family, self.impl, self.robot, self.n, self.m)
 
 
+def read_run(path):
+    """One Google Benchmark JSON file, or an exit that names the file and what is wrong with it."""
+    try:
+        with open(path) as f:
+            data = json.load(f)
+    except (OSError, ValueError) as e:
+        sys.exit("plot_benchmarks.py: %s: cannot read it as JSON (%s)" % (path, e))
+    if not isinstance(data, dict) or not isinstance(data.get("benchmarks"), list):
+        sys.exit("plot_benchmarks.py: %s: not a Google Benchmark result (no list 'benchmarks')" % path)
+    return data
+
+
 def load(paths):
     """Rows keyed by (family, impl, robot, n, m); medians preferred over single runs."""
     rows, context = {}, {}
     for path in paths:
-        with open(path) as f:
-            data = json.load(f)
+        data = read_run(path)
         context[path] = data.get("context", {})
         singles, medians, cvs, reps = {}, {}, {}, {}
         for entry in data["benchmarks"]:
@@ -526,8 +540,7 @@ def merge(out_path, paths):
     a median aggregate per row over all of them (what load() then reads)."""
     merged, times = None, {}
     for path in paths:
-        with open(path) as f:
-            data = json.load(f)
+        data = read_run(path)
         if merged is None:
             merged = {"context": data.get("context", {}), "benchmarks": []}
         for entry in data["benchmarks"]:
@@ -592,11 +605,20 @@ def main(argv):
     parser.add_argument("--builds", nargs="+", metavar="LABEL=JSON", help="print the table comparing builds and stop")
     args = parser.parse_args(argv)
     if args.merge:
+        if not args.json:  # (it wrote null into OUT)
+            parser.error("--merge OUT needs the JSON files to merge")
         merge(args.merge, args.json)
         return 0
     if args.builds:
+        for spec in args.builds:
+            if "=" not in spec:
+                parser.error("--builds: expected LABEL=JSON, got '%s'" % spec)
         print(builds_table(args.builds))
         return 0
+    if not args.json:
+        parser.error("no JSON files given")
+    if plt is None:
+        sys.exit("plot_benchmarks.py: the figures need matplotlib (Debian: python3-matplotlib)")
     rows, context = load(args.json)
     os.makedirs(args.out, exist_ok=True)
     written = []

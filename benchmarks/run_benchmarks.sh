@@ -4,6 +4,7 @@
 #
 #   benchmarks/run_benchmarks.sh                 # everything, about 7 minutes on 2 cores (plus the build)
 #   BENCH_FILTER='kuka' benchmarks/run_benchmarks.sh --benchmark_min_time=0.2   # extra flags go to both
+#                                                (a filtered run's figures go to build/<preset>/results/figures)
 #   BENCH_PRESET=bench-clang benchmarks/run_benchmarks.sh    # another build (bench-native, bench-clang)
 #   BENCH_PRESETS='bench bench-native bench-clang' benchmarks/run_benchmarks.sh   # builds compared
 #
@@ -21,8 +22,9 @@ cd "$root"
 
 # Debian's python3-matplotlib belongs to /usr/bin/python3, which need not be the python3 on PATH.
 python=python3
+have_matplotlib=no
 for candidate in python3 /usr/bin/python3; do
-  if "$candidate" -c 'import matplotlib' > /dev/null 2>&1; then python="$candidate"; break; fi
+  if "$candidate" -c 'import matplotlib' > /dev/null 2>&1; then python="$candidate"; have_matplotlib=yes; break; fi
 done
 
 if [ -n "${BENCH_PRESETS:-}" ]; then
@@ -66,6 +68,12 @@ preset="${BENCH_PRESET:-bench}"
 results="${BENCH_RESULTS:-build/$preset/results}"
 figures="docs/figures"
 [ "$preset" = bench ] || figures="$results/figures"  # docs/figures/ shows the reference build only
+[ -z "${BENCH_FILTER:-}" ] || figures="$results/figures"  # and a full run only: a filtered one is partial
+# Checked before the build and the runs: the figures come last, after docs/figures/*.json are replaced.
+if [ "$have_matplotlib" != yes ]; then
+  echo "run_benchmarks.sh: the figures need matplotlib for python3 (Debian: python3-matplotlib)" >&2
+  exit 1
+fi
 bin="build/$preset/benchmarks"
 
 cmake --preset "$preset"

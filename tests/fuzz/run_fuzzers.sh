@@ -15,10 +15,16 @@ run() {
   local target="$1" max_len="$2"
   shift 2
   local corpus="$work/corpus_$target"
+  local program="$build/tests/fuzz/vereshchagin_fuzz_$target"
+  # (the output filter below would hide "No such file or directory", and the run would pass)
+  if [ ! -x "$program" ]; then
+    echo "fuzz: $program is not built (cmake --workflow --preset fuzz)" >&2
+    return 1
+  fi
   mkdir -p "$corpus" "$work/artifacts_$target"
   echo "fuzz: $target for ${seconds} s"
   # -print_final_stats: executions and coverage for the log; the committed seeds are read-only inputs.
-  "$build/tests/fuzz/vereshchagin_fuzz_$target" "$corpus" "$@" \
+  "$program" "$corpus" "$@" \
     -max_total_time="$seconds" -max_len="$max_len" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
     -dict="tests/fuzz/$target.dict" -artifact_prefix="$work/artifacts_$target/" 2>&1 |
     grep -E "^(stat::|#[0-9]+ +DONE|Done |INFO: (Seed|Loaded)|==|SUMMARY|ERROR|.*Test unit written)" || true

@@ -7,3 +7,7 @@ if(VERESHCHAGIN_BASH)
 else()
   message(STATUS "repository.self_contained skipped: no bash")
 endif()
+if(VERESHCHAGIN_BASH)
+  add_test(NAME repository.scripts_refuse_bad_input
+           COMMAND ${VERESHCHAGIN_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/check_scripts.sh ${PROJECT_SOURCE_DIR})
+endif()
