@@ -12,7 +12,8 @@
 //   - a link index past the end or negative for the Jacobians (LinkOutOfRange).
 // A rejected call must write nothing: the output and every field of the workspace are filled with a
 // sentinel before the call and must still hold it afterwards. Also: the value accessors (linkPose,
-// linkVelocity, linkAcceleration, frameInBody) throw std::out_of_range for a bad link index,
+// linkVelocity, linkAcceleration, frameInBody) throw std::out_of_range for a bad link index and
+// std::invalid_argument for a frame or kind cast from an integer,
 // describe() gives a readable sentence, and a workspace that saw rejected calls (and holds garbage)
 // gives exactly the results of a fresh one on the next valid call.
 
@@ -492,6 +493,27 @@ TEST(InputCheck, ValueAccessorsThrowForALinkIndexOutOfRange) {
     EXPECT_NO_THROW(frameInBody(m, ws, good, ReferenceFrame::Base));
     EXPECT_NO_THROW(linkVelocity(m, ws, good, ReferenceFrame::Link));
     EXPECT_NO_THROW(linkAcceleration(m, ws, good, ReferenceFrame::BaseAligned, AccelerationKind::Classical));
+  }
+}
+
+TEST(InputCheck, ValueAccessorsThrowForAnUnknownFrameOrKind) {
+  const Model<double>& m = robot();
+  const Inputs in = validInputs(m);
+  Workspace<double> ws(m);
+  ASSERT_TRUE(isOk(forwardKinematics(m, ws, in.q, in.qd, in.qdd)));
+  const LinkIndex tip(m.linkCount() - 1);
+  // Without the check each read as some named frame or kind: Link's placement, Classical's term.
+  for (const int bad : {3, -1, 200}) {
+    const auto frame = static_cast<ReferenceFrame>(bad);
+    EXPECT_THAT([&] { (void)frameInBody(m, ws, tip, frame); },
+                ::testing::ThrowsMessage<std::invalid_argument>(
+                    ::testing::AllOf(HasSubstr("frameInBody"), HasSubstr("unknown reference frame " + std::to_string(bad)))));
+    EXPECT_THROW(linkVelocity(m, ws, tip, frame), std::invalid_argument) << bad;
+    EXPECT_THROW(linkAcceleration(m, ws, tip, frame, AccelerationKind::Spatial), std::invalid_argument) << bad;
+    const auto kind = static_cast<AccelerationKind>(bad);
+    EXPECT_THAT([&] { (void)linkAcceleration(m, ws, tip, ReferenceFrame::Link, kind); },
+                ::testing::ThrowsMessage<std::invalid_argument>(::testing::AllOf(
+                    HasSubstr("linkAcceleration"), HasSubstr("unknown acceleration kind " + std::to_string(bad)))));
   }
 }
 

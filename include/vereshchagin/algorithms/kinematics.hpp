@@ -152,6 +152,19 @@ void requireLink(const Model<Scalar>& model, LinkIndex link, const char* functio
                             std::to_string(model.linkCount()) + " links)");
 }
 
+/// Throws std::invalid_argument for a frame or kind that is none of the enum's values (an integer
+/// cast to it), which the accessors below would otherwise read as some other frame.
+inline void requireKnownFrame(ReferenceFrame frame, const char* function) {
+  if (!isKnownFrame(frame))
+    throw std::invalid_argument(std::string(function) + ": unknown reference frame " + std::to_string(static_cast<int>(frame)) +
+                                " (not one of the enum's values)");
+}
+inline void requireKnownKind(AccelerationKind kind, const char* function) {
+  if (!isKnownKind(kind))
+    throw std::invalid_argument(std::string(function) + ": unknown acceleration kind " + std::to_string(static_cast<int>(kind)) +
+                                " (not one of the enum's values)");
+}
+
 }  // namespace detail
 
 namespace detail {
@@ -267,10 +280,13 @@ Transform<Scalar> linkPose(const Model<Scalar>& model, const Workspace<Scalar>& 
 
 /// Pose of `frame` of `link` in the frame of the body the link belongs to: X_body,F. A motion in F is
 /// X.applyInverse(v_body); a force given in F acts on the body as X * f_F. Needs forwardKinematics(q).
+/// Throws std::out_of_range for a link index past the end, std::invalid_argument for an unknown frame
+/// (so do linkVelocity and linkAcceleration, which also checks its kind).
 template <typename Scalar>
 Transform<Scalar> frameInBody(const Model<Scalar>& model, const Workspace<Scalar>& ws, LinkIndex link,
                               ReferenceFrame frame) {
   detail::requireLink(model, link, "frameInBody");
+  detail::requireKnownFrame(frame, "frameInBody");
   const Transform<Scalar>& placement = model.linkPlacement(link);
   switch (frame) {
     case ReferenceFrame::Link: return placement;
@@ -304,6 +320,7 @@ Motion<Scalar> toAccelerationKind(const Motion<Scalar>& a_spatial, const Motion<
 template <typename Scalar>
 Motion<Scalar> linkAcceleration(const Model<Scalar>& model, const Workspace<Scalar>& ws, LinkIndex link,
                                 ReferenceFrame frame, AccelerationKind kind) {
+  detail::requireKnownKind(kind, "linkAcceleration");
   const Transform<Scalar> x = frameInBody(model, ws, link, frame);
   const BodyIndex b = model.bodyOfLink(link);
   if (b == kRootBody) return Motion<Scalar>();
