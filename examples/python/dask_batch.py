@@ -31,6 +31,9 @@ def main():
     parser.add_argument("--states", type=int, default=100_000)
     parser.add_argument("--chunk", type=int, default=12_500)
     args = parser.parse_args()
+    for name, value in (("--states", args.states), ("--chunk", args.chunk)):
+        if value < 1:
+            parser.error(f"{name} must be at least 1, got {value}")
 
     kuka = vs.Model.from_urdf(str(ROOT / "robots" / "kuka_lwr.urdf")).chain("link_0", "link_7")
     constraints = [vs.Constraint("link_7", "base_aligned", "spatial", np.eye(6))]  # hold link_7 still

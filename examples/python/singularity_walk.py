@@ -11,13 +11,9 @@ enforcement and with damped least squares (HybridDynamics(..., damped=True)).
 import argparse
 import pathlib
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")  # no display needed
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-import vereshchagin as vs  # noqa: E402
+import vereshchagin as vs
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 Q_REGULAR = np.array([0.4, 0.9, 0.3, -1.2, 0.5, 0.8, 0.2])  # tests/cli/tasks/kuka_feasible.json
@@ -44,6 +40,16 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--output", default=str(ROOT / "docs" / "figures" / "python_singularity_walk.png"))
     args = parser.parse_args()
+    # Checked before the walk: savefig at its end would fail with a traceback.
+    if not pathlib.Path(args.output).resolve().parent.is_dir():
+        parser.error(f"--output {args.output}: its directory does not exist")
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")  # no display needed
+        import matplotlib.pyplot as plt
+    except ImportError:
+        parser.exit(1, "singularity_walk.py: the figure needs matplotlib (Debian: python3-matplotlib)\n")
 
     s_values = np.concatenate([np.linspace(1.0, 0.05, 96), np.geomspace(0.05, 1e-7, 120), [0.0]])
     rows = walk(s_values)

@@ -24,6 +24,12 @@ std::string count(Eigen::Index n, const char* noun) {
 
 std::string typeName(py::handle obj) { return Py_TYPE(obj.ptr())->tp_name; }
 
+/// True and False, and numpy's bool scalars: numbers to Python (they have __index__ or __float__), but
+/// no link index or inertia.
+bool isBoolean(py::handle obj) {
+  return PyBool_Check(obj.ptr()) || py::isinstance(obj, py::module_::import("numpy").attr("bool_"));
+}
+
 std::string shapeText(const py::array& a) {
   std::string s = "(";
   for (py::ssize_t k = 0; k < a.ndim(); ++k) s += (k ? ", " : "") + std::to_string(a.shape(k));
@@ -31,6 +37,11 @@ std::string shapeText(const py::array& a) {
 }
 
 }  // namespace
+
+bool isIndex(py::handle obj) {
+  // bool is an int in Python, but True is no link; numpy's bool is none (and has no __index__ in newer numpy).
+  return PyLong_Check(obj.ptr()) ? !PyBool_Check(obj.ptr()) : PyIndex_Check(obj.ptr()) && !isBoolean(obj);
+}
 
 LinkIndex resolveLink(const PyModel& m, py::handle link, const std::string& field) {
   if (py::isinstance<py::str>(link)) {
@@ -40,12 +51,13 @@ LinkIndex resolveLink(const PyModel& m, py::handle link, const std::string& fiel
       throwKey(field + ": link '" + name + "' is not part of " + m.description);
     throwKey(field + ": unknown link '" + name + "' (not in " + m.source + ")");
   }
-  // An index (bool is an int in Python, but True is no link).
-  if (py::isinstance<py::int_>(link) && !py::isinstance<py::bool_>(link)) {
+  if (isIndex(link)) {
+    const py::object integer = py::reinterpret_steal<py::object>(PyNumber_Index(link.ptr()));
+    if (!integer) throw py::error_already_set();
     int overflow = 0;  // an index beyond long long (2**70) is out of range too, not a failed cast
-    const long long index = PyLong_AsLongLongAndOverflow(link.ptr(), &overflow);
+    const long long index = PyLong_AsLongLongAndOverflow(integer.ptr(), &overflow);
     if (overflow != 0 || index < 0 || index >= m.model.linkCount())
-      throwKey(field + ": link index " + std::string(py::str(link)) + " out of range (the model has " +
+      throwKey(field + ": link index " + std::string(py::str(integer)) + " out of range (the model has " +
                std::to_string(m.model.linkCount()) + " links)");
     return LinkIndex(static_cast<int>(index));
   }
@@ -80,7 +92,7 @@ DoubleArray realArray(py::handle obj, const std::string& field) {
 
 double numberArg(py::handle obj, const std::string& field) {
   const bool number = (PyFloat_Check(obj.ptr()) || PyLong_Check(obj.ptr()) || PyNumber_Check(obj.ptr())) &&
-                      !PyBool_Check(obj.ptr()) && !PyComplex_Check(obj.ptr()) && !py::isinstance<py::str>(obj);
+                      !isBoolean(obj) && !PyComplex_Check(obj.ptr()) && !py::isinstance<py::str>(obj);
   if (!number) throw py::type_error(field + ": expected a number, got " + typeName(obj));
   const double x = PyFloat_AsDouble(obj.ptr());
   if (x == -1.0 && PyErr_Occurred()) {  // an int too large for a double, or a number-like that is none

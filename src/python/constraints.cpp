@@ -9,9 +9,14 @@ namespace vereshchagin::python {
 
 namespace {
 
-void checkLinkType(py::handle link) {
-  if (py::isinstance<py::str>(link)) return;
-  if (py::isinstance<py::int_>(link) && !py::isinstance<py::bool_>(link)) return;
+/// The link as kept: a name, or an index as a Python int (numpy's int64 included).
+py::object linkArg(py::object link) {
+  if (py::isinstance<py::str>(link)) return link;
+  if (isIndex(link)) {
+    py::object index = py::reinterpret_steal<py::object>(PyNumber_Index(link.ptr()));
+    if (!index) throw py::error_already_set();
+    return index;
+  }
   throw py::type_error("link: expected a link name (str) or index (int), got " + std::string(Py_TYPE(link.ptr())->tp_name));
 }
 
@@ -58,9 +63,8 @@ VectorX<double> finiteVector(py::handle obj, const char* field, Eigen::Index n, 
 
 PyConstraint makeConstraint(py::object link, const std::string& frame, const std::string& kind, py::handle directions,
                             py::handle acceleration_energy) {
-  checkLinkType(link);
   PyConstraint c;
-  c.link = std::move(link);
+  c.link = linkArg(std::move(link));
   c.frame = frameFromName(frame, "frame");
   c.kind = kindFromName(kind, "kind");
   c.directions = directionsArg(directions);
@@ -72,9 +76,8 @@ PyConstraint makeConstraint(py::object link, const std::string& frame, const std
 }
 
 PyWrench makeWrench(py::object link, const std::string& frame, py::handle wrench) {
-  checkLinkType(link);
   PyWrench w;
-  w.link = std::move(link);
+  w.link = linkArg(std::move(link));
   w.frame = frameFromName(frame, "frame");
   w.wrench = finiteVector(wrench, "wrench", 6, "[fx, fy, fz, nx, ny, nz]");
   return w;

@@ -41,6 +41,7 @@ python_test(pickle)
 python_test(errors)
 python_test(floating_base)
 python_test(warm_start)
+python_test(examples)
 
 # No allocation inside compute(): the C++ tests' counting allocator, preloaded into the interpreter
 # (glibc; src/python/module.cpp finds its counter). Built here as a shared library from the same file.

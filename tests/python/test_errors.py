@@ -305,6 +305,30 @@ def test_huge_integers_and_wrong_types_name_their_field(kuka, solver):
     assert abs(with_rotor.crba(REGULAR_Q)[0, 0] - bare.crba(REGULAR_Q)[0, 0] - 0.5) < 1e-12
 
 
+def test_numpy_integers_are_link_indices_and_numpy_booleans_are_not_numbers(kuka, solver):
+    # An index from numpy (np.arange, np.argmax) is an index like a Python int.
+    for index in (np.int64(7), np.int32(7), np.uint8(7)):
+        assert kuka.link_name(index) == "link_7"
+        assert np.array_equal(kuka.fk(REGULAR_Q, index), kuka.fk(REGULAR_Q, 7))
+        held = vs.Constraint(index, "base_aligned", "spatial", np.eye(6))
+        assert type(held.link) is int and held.link == 7
+        assert np.array_equal(solver.solve(REGULAR_Q, Z, Z, GRAVITY, [held]).qdd,
+                              solver.solve(REGULAR_Q, Z, Z, GRAVITY, [hold_still()]).qdd)
+    with pytest.raises(KeyError) as e:
+        kuka.fk(Z, np.int64(-1))
+    assert message(e) == "link: link index -1 out of range (the model has 8 links)"
+    # numpy's bool is no link and no rotor inertia (it converts to 1.0 or 1 without a word).
+    with pytest.raises(TypeError) as e:
+        kuka.fk(Z, np.True_)
+    assert message(e) == "link: expected a link name (str) or index (int), got numpy.bool_"
+    with pytest.raises(TypeError) as e:
+        vs.Constraint(np.True_, "base", "spatial", np.eye(6))
+    assert message(e) == "link: expected a link name (str) or index (int), got numpy.bool_"
+    with pytest.raises(TypeError) as e:
+        vs.Model.from_urdf(robot("kuka_lwr.urdf"), rotor_inertia={"joint_a1": np.True_})
+    assert message(e) == "rotor_inertia['joint_a1']: expected a number, got numpy.bool_"
+
+
 def test_integrate_and_difference_name_the_argument_that_is_wrong():
     flyer = vs.Model.from_urdf(robot("planar_2r.urdf"), root_joint="floating")
     q0 = flyer.neutral_configuration()
