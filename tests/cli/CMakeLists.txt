@@ -79,6 +79,9 @@ cli_test(info.kuka_floating ARGS info ${kuka} --base floating EXIT 0
          STDOUT_HAS "root link    world" "DoF          13" "nq, nv       14, 13" "root_joint" "floating" "world -> link_0"
                     "7/6    joint_a1" "13/12  joint_a7")
 cli_test(info.base_unknown ARGS info ${kuka} --base flying EXIT 2 STDERR_HAS "--base: unknown base 'flying'")
+# KDL's LWR has a massless link_0 with one joint: a free-flyer there would undo joint_a1 (M singular).
+cli_test(error.floating_base_repeats_a_joint ARGS info robots/kuka_lwr_kdl.urdf --allow-nonphysical-inertia --base floating
+         EXIT 2 STDERR_HAS "robots/kuka_lwr_kdl.urdf" "a floating root joint would repeat the motion of joint 'joint_a1'")
 cli_test(info.biped ARGS info robots/biped.urdf --base floating EXIT 0
          STDOUT_HAS "root link    world" "nq, nv       20, 19" "left_sole" "right_sole")
 cli_test(info.tree ARGS info robots/torso_two_arms.urdf EXIT 0

@@ -1,6 +1,7 @@
 // ModelBuilder, the model's topology and link bookkeeping, chain/subtree extraction, rotor inertias,
 // and every validation error (each must name the offending link or joint).
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -419,6 +420,31 @@ TEST(ModelValidation, NonFiniteValues) {
     b.addJoint("j3", JointType::Revolute, "l2", "l3", X(), Eigen::Vector3d::UnitZ(), nan);
     EXPECT_THAT(buildError(b), AllOf(HasSubstr("'j3'"), HasSubstr("rotor inertia")));
   }
+}
+
+TEST(ModelValidation, JointLimitsThatCannotBe) {
+  // Nothing checked them: randomConfiguration ignored a lower limit above the upper one without a word.
+  auto withLimits = [](double lower, double upper, double velocity, double effort) {
+    Builder b = twoLinkChain();
+    b.addLink("l3", body());
+    JointDescription<double> j;
+    j.name = "j3";
+    j.type = JointType::Revolute;
+    j.parent = "l2";
+    j.child = "l3";
+    j.limits = {lower, upper, velocity, effort};
+    b.addJoint(j);
+    return b;
+  };
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  EXPECT_THAT(buildError(withLimits(1.0, -1.0, 1.0, 1.0)), AllOf(HasSubstr("'j3'"), HasSubstr("lower limit is above the upper")));
+  for (const auto& l : {std::array<double, 4>{nan, 1, 1, 1}, {-1, nan, 1, 1}, {-1, 1, nan, 1}, {-1, 1, 1, nan}})
+    EXPECT_THAT(buildError(withLimits(l[0], l[1], l[2], l[3])), AllOf(HasSubstr("'j3'"), HasSubstr("a limit is NaN")));
+  EXPECT_THAT(buildError(withLimits(-1, 1, -5, 1)), HasSubstr("velocity and effort limits must not be negative"));
+  EXPECT_THAT(buildError(withLimits(-1, 1, 1, -5)), HasSubstr("velocity and effort limits must not be negative"));
+  // Equal limits (URDF's continuous joints give 0, 0), unlimited ones, and zero velocity and effort build.
+  EXPECT_NO_THROW(withLimits(0, 0, 0, 0).build());
+  EXPECT_NO_THROW(withLimits(-inf, inf, inf, inf).build());
 }
 
 TEST(ModelValidation, ZeroAxis) {

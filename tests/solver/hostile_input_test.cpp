@@ -132,10 +132,14 @@ TEST_P(HostileInputTest, ExtremeButValidNumbersGiveFiniteResults) {
   }
 }
 
-/// base -> l1 -> l2, revolute about z; the second joint `offset` metres out along x.
-Model<double> twoLinkArm(double offset) {
+/// base -> l1 -> l2, revolute about z; the second joint `offset` metres out along x. A base of mass
+/// can take a free-flyer (on a massless one, with one joint, it would repeat that joint's motion).
+Model<double> twoLinkArm(double offset, double base_mass = 0.0) {
   ModelBuilder<double> b;
-  b.addLink("base");
+  if (base_mass > 0.0)
+    b.addLink("base", RigidBodyInertia<double>(base_mass, Vector3<double>::Zero(), Matrix3<double>::Identity() * 0.1));
+  else
+    b.addLink("base");
   for (const char* name : {"l1", "l2"})
     b.addLink(name, RigidBodyInertia<double>(1.0, Vector3<double>(0.1, 0, 0), Matrix3<double>::Identity() * 0.01));
   b.addJoint("j1", JointType::Revolute, "base", "l1", Transform<double>());
@@ -164,7 +168,7 @@ TEST(HostileInput, OverflowingResultsAreReportedByEveryAlgorithm) {
   EXPECT_TRUE(test::isOk(crba(arm, ws, q, mass)));
   // integrate and difference, on one-DoF joints and on a free-flyer.
   EXPECT_TRUE(test::failedWith(integrate(arm, q, Eigen::VectorXd::Constant(2, 1e308), 1e308, out), InputError::NonFiniteResult));
-  const Model<double> flyer = withRootJoint(arm, RootJoint::FreeFlyer);
+  const Model<double> flyer = withRootJoint(twoLinkArm(0.3, 5.0), RootJoint::FreeFlyer);
   const Eigen::VectorXd q0 = neutralConfiguration(flyer);
   Eigen::VectorXd v = Eigen::VectorXd::Zero(flyer.nv()), q_out(flyer.nq());
   v[0] = 1e300;
@@ -348,6 +352,79 @@ TEST(HostileInput, ModelsThatCannotBeRightAreRefusedWhenBuilt) {
     const std::string error = modelErrorOf([&] { withRootJoint(on_base, again); });
     EXPECT_NE(error.find("would repeat the degrees of freedom of joint 'base_joint'"), std::string::npos) << error;
   }
+}
+
+TEST(HostileInput, RootJointsThatRepeatAMotionOrAreNoneOfTheEnumAreRefused) {
+  using test::modelErrorOf;
+  // A free-flyer on a massless root with one joint: the base undoes that joint (M singular at every q).
+  const std::string error = modelErrorOf([&] { withRootJoint(twoLinkArm(0.3), RootJoint::FreeFlyer); });
+  EXPECT_NE(error.find("a floating root joint would repeat the motion of joint 'j1', the only movable joint of the "
+                       "massless root link 'base'"),
+            std::string::npos)
+      << error;
+  EXPECT_EQ(modelErrorOf([&] { withRootJoint(twoLinkArm(0.3, 5.0), RootJoint::FreeFlyer); }), "");
+  // A value cast from an integer became a planar base.
+  const std::string cast = modelErrorOf([&] { withRootJoint(twoLinkArm(0.3), static_cast<RootJoint>(7)); });
+  EXPECT_NE(cast.find("unknown root joint 7"), std::string::npos) << cast;
+}
+
+TEST(HostileInput, APolicyResizedThroughTheSolverIsReportedNotReadPastItsEnd) {
+  const Model<double> arm = twoLinkArm(0.3);
+  HybridDynamics<double, Svd<double>> solver(arm, 1);
+  AccelerationConstraint<double> set;
+  set.link = arm.linkIndex("l2");
+  set.directions = Vector6<double>(1, 0, 0, 0, 0, 0);
+  set.acceleration_energy = Eigen::VectorXd::Zero(1);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(2), q = Eigen::VectorXd::Constant(2, 0.4);
+  for (const int rows : {0, 3}) {  // (0 wrote past its end: AddressSanitizer)
+    solver.policy().resize(rows);
+    const Status s = solver.compute(q, zero, zero, test::standardGravity(), {}, {set});
+    EXPECT_TRUE(test::failedWith(s, InputError::PolicySize)) << rows;
+    EXPECT_EQ(s.expected, 1);
+    EXPECT_EQ(s.actual, rows);
+    EXPECT_FALSE(solver.solved());
+  }
+  solver.policy().resize(1);
+  EXPECT_TRUE(test::isOk(solver.compute(q, zero, zero, test::standardGravity(), {}, {set})));
+  // The index accessors of the diagnostics read past their arrays for an index out of range.
+  EXPECT_EQ(solver.internalToUserColumn(0), 0);
+  EXPECT_EQ(solver.setOfInternalColumn(0), 0);
+  EXPECT_EQ(solver.subtreeColumnEnd(BodyIndex(1)), 1);
+  for (const int c : {-1, 1, 5}) {
+    EXPECT_THROW((void)solver.internalToUserColumn(c), std::out_of_range) << c;
+    EXPECT_THROW((void)solver.setOfInternalColumn(c), std::out_of_range) << c;
+  }
+  for (const BodyIndex b : {BodyIndex(-1), BodyIndex(2), BodyIndex(7)}) {
+    EXPECT_THROW((void)solver.subtreeBodyEnd(b), std::out_of_range) << b.value();
+    EXPECT_THROW((void)solver.subtreeColumnBegin(b), std::out_of_range) << b.value();
+    EXPECT_THROW((void)solver.subtreeColumnEnd(b), std::out_of_range) << b.value();
+  }
+  // Used directly, a policy refuses a row count it cannot hold (LdltRankOne<double, 6> wrote past its
+  // fixed storage with NDEBUG).
+  // Zero rows are fine (Eigen's SVD asserted on the empty identity it was sized with).
+  LdltRankOne<double, 6> fixed;
+  EXPECT_THROW(fixed.resize(7), std::invalid_argument);
+  EXPECT_NO_THROW(fixed.resize(6));
+  EXPECT_NO_THROW(fixed.resize(0));
+  Rrqr<double> dynamic;
+  EXPECT_THROW(dynamic.resize(-1), std::invalid_argument);
+  EXPECT_NO_THROW(dynamic.resize(60));
+  EXPECT_NO_THROW(dynamic.resize(0));
+}
+
+TEST(HostileInput, ANonFiniteTimeStepAndBadRandomArgumentsAreNamed) {
+  const Model<double> arm = twoLinkArm(0.3);
+  const Eigen::VectorXd q = Eigen::VectorXd::Constant(2, 0.4), v = Eigen::VectorXd::Ones(2);
+  Eigen::VectorXd out(2);
+  for (const double dt : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+    const Status s = integrate(arm, q, v, dt, out);
+    EXPECT_TRUE(test::failedWith(s, InputError::NonFiniteTimeStep)) << dt;  // it said "velocity (qd)"
+    EXPECT_EQ(describe(s), "non-finite time step (dt)");
+  }
+  EXPECT_THROW(randomJointVector<double>(-1, 0), std::invalid_argument);
+  EXPECT_THROW(randomJointVector<double>(3, 0, std::numeric_limits<double>::quiet_NaN()), std::invalid_argument);
+  EXPECT_THROW(randomJointVector<double>(3, 0, -1.0), std::invalid_argument);
+  EXPECT_EQ(randomJointVector<double>(3, 0, 2.0).size(), 3);
 }
 
 TEST(HostileInput, RandomConfigurationsWithinLimitsAtTheEdgeOfTheDoubles) {

@@ -145,7 +145,7 @@ Status integrate(const Model<Scalar>& model, const ConstVectorRef<Scalar>& q, co
                  const Scalar& dt, VectorRef<Scalar> q_out) {
   Status s = detail::checkConfigurationVector(model, q);
   if (s.ok()) s = detail::checkJointVector(v, model.nv(), InputError::VelocitySize, InputError::NonFiniteVelocity);
-  if (s.ok() && !detail::isFiniteScalar(dt)) s = Status::failure(InputError::NonFiniteVelocity);
+  if (s.ok() && !detail::isFiniteScalar(dt)) s = Status::failure(InputError::NonFiniteTimeStep);
   if (s.ok()) s = detail::checkOutputSize(q_out.size(), 1, model.nq(), 1);
   if (!s.ok()) return s;
   for (BodyIndex i(0); i < model.dof(); ++i) {

@@ -37,7 +37,8 @@ enum class InputError : std::uint8_t {
   /// item = body: its articulated inertia D is not positive, so the mass matrix is not positive
   /// definite (models built with non-physical inertias, or whose joints repeat one another's motion
   /// with nothing of mass between them, such as two coaxial joints around a massless link); nothing
-  /// is output.
+  /// is output. Such a repetition leaves a D of rounding noise, of either sign: where it comes out
+  /// positive the call succeeds with a q̈ of 1e15 and more (not detected; see docs/model.md).
   IndefiniteMassMatrix,
   /// The results overflowed (finite but extreme inputs); the outputs are not valid.
   NonFiniteResult,
@@ -48,6 +49,11 @@ enum class InputError : std::uint8_t {
   /// A ReferenceFrame or AccelerationKind that is none of the named values (an integer cast to the
   /// enum); item = which wrench or constraint set, −1 for an argument.
   UnknownFrame,
+  /// integrate's dt is NaN or infinite.
+  NonFiniteTimeStep,
+  /// HybridDynamics: its policy holds another row count than the solver (`actual`, against `expected`
+  /// = m), as after policy().resize(): the solver would read past the policy's matrices.
+  PolicySize,
 };
 
 /// A short name for the error ("configuration size", ...).
@@ -76,6 +82,8 @@ inline const char* inputErrorName(InputError e) {
     case InputError::DerivativeSize:
       return "AutoDiff derivative count differs (from the model's first call or between inputs: one model and solver per count)";
     case InputError::UnknownFrame: return "unknown reference frame or acceleration kind (not one of the enum's values)";
+    case InputError::NonFiniteTimeStep: return "non-finite time step (dt)";
+    case InputError::PolicySize: return "the coupling policy was resized to another row count than the solver's";
   }
   return "?";
 }

@@ -77,7 +77,8 @@ inline int jointConfigurationSize(JointType t) {
 inline bool hasQuaternion(JointType t) { return t == JointType::Floating || t == JointType::Spherical; }
 inline int quaternionOffset(JointType t) { return t == JointType::Floating ? 3 : 0; }
 
-/// Limits are kept for users (controllers, planners); the dynamics ignore them.
+/// Limits are kept for users (controllers, planners); the dynamics ignore them. The builder refuses a
+/// NaN, lower > upper and a negative velocity or effort limit (infinite means unlimited).
 template <typename Scalar>
 struct JointLimits {
   Scalar lower = -std::numeric_limits<Scalar>::infinity();

@@ -203,6 +203,14 @@ void ModelBuilder<Scalar>::checkValues(const BuildOptions& options) const {
       throw ModelError("joint '" + jd.name + "': rotor inertia must be finite and non-negative");
     if (jd.type == JointType::Fixed && jd.rotor_inertia != Scalar(0))  // no body would carry it
       throw ModelError("joint '" + jd.name + "': a fixed joint has no rotor inertia (it moves nothing)");
+    // Only randomConfiguration reads the limits, but a NaN or a lower above the upper is a broken
+    // description (and would be ignored without a word there); infinite means unlimited.
+    const JointLimits<Scalar>& lim = jd.limits;
+    if (lim.lower != lim.lower || lim.upper != lim.upper || lim.velocity != lim.velocity || lim.effort != lim.effort)
+      throw ModelError("joint '" + jd.name + "': a limit is NaN (an unlimited joint has infinite limits)");
+    if (lim.lower > lim.upper) throw ModelError("joint '" + jd.name + "': the lower limit is above the upper one");
+    if (lim.velocity < Scalar(0) || lim.effort < Scalar(0))
+      throw ModelError("joint '" + jd.name + "': the velocity and effort limits must not be negative");
     if (jointVelocitySize(jd.type) == 1 || jd.type == JointType::Planar) {
       if (!jd.axis.allFinite()) throw ModelError("joint '" + jd.name + "': axis is not finite");
       if (!(jd.axis.norm() > Scalar(1e-12))) throw ModelError("joint '" + jd.name + "': axis is zero");

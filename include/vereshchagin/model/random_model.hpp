@@ -18,7 +18,9 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -202,9 +204,13 @@ Model<Scalar> randomModel(const RandomModelOptions& options, std::uint32_t seed)
 }
 
 /// A joint-space vector (dimension dof) with entries uniform in [−scale, scale), from `seed`
-/// (same platform-independent sequence as randomModel).
+/// (same platform-independent sequence as randomModel). Throws std::invalid_argument for dof < 0 or a
+/// scale that is negative or not finite.
 template <typename Scalar>
 VectorX<Scalar> randomJointVector(int dof, std::uint32_t seed, double scale = 1.0) {
+  if (dof < 0) throw std::invalid_argument("randomJointVector: dof must not be negative, got " + std::to_string(dof));
+  if (!(scale >= 0.0 && scale <= std::numeric_limits<double>::max()))
+    throw std::invalid_argument("randomJointVector: scale must be finite and not negative");
   detail::RandomDraws draw(seed);
   VectorX<Scalar> v(dof);
   for (int i = 0; i < dof; ++i) v[i] = Scalar(draw.uniform(-scale, scale));

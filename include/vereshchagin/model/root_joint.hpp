@@ -40,10 +40,14 @@ inline const char* rootJointNameInModel() { return "root_joint"; }
 
 /// The model with its root link attached to a new massless link "world" by a joint "root_joint" of the
 /// given kind (RootJoint::Fixed returns the model unchanged). Throws ModelError when the model already
-/// has a link "world" or a joint "root_joint".
+/// has a link "world" or a joint "root_joint", for a value that is none of RootJoint's, and where the
+/// mass matrix would be singular at every q (below).
 template <typename Scalar>
 Model<Scalar> withRootJoint(const Model<Scalar>& model, RootJoint root, const BuildOptions& options = BuildOptions()) {
   if (root == RootJoint::Fixed) return model;
+  if (root != RootJoint::FreeFlyer && root != RootJoint::Planar)
+    throw ModelError("unknown root joint " + std::to_string(static_cast<int>(root)) +
+                     " (not one of RootJoint's values: Fixed, FreeFlyer, Planar)");
   const std::string world = rootWorldLinkName(), joint = rootJointNameInModel();
   if (model.hasLink(world))
     throw ModelError(std::string("a ") + rootJointName(root) + " root joint needs a new root link '" + world +
@@ -65,6 +69,21 @@ Model<Scalar> withRootJoint(const Model<Scalar>& model, RootJoint root, const Bu
                        j.name + "', a " + jointTypeName(j.type) + " joint below the massless root link '" + j.parent +
                        "'; the model already has a moving base");
   }
+  // A free-flyer on a massless root that carries a single movable joint: the base can undo that
+  // joint's motion and leave every link with mass where it was (robots/kuka_lwr_kdl.urdf, whose link_0
+  // has no inertial). Other singular arrangements (two coaxial joints on the root, a planar base over
+  // a joint about z) depend on the axes: aba's check of D reports them (IndefiniteMassMatrix).
+  const JointDescription<Scalar>* only_root_joint = nullptr;
+  int root_joint_count = 0;
+  for (const auto& j : model.jointDescriptions())
+    if (isMovable(j.type) && model.bodyOfLink(model.linkIndex(j.parent)) == kRootBody) {
+      only_root_joint = &j;
+      ++root_joint_count;
+    }
+  if (root == RootJoint::FreeFlyer && root_mass == Scalar(0) && root_joint_count == 1)
+    throw ModelError(std::string("a floating root joint would repeat the motion of joint '") + only_root_joint->name +
+                     "', the only movable joint of the massless root link '" + model.rootLinkName() +
+                     "': the mass matrix would be singular at every q; give the root link an inertia, or keep the base fixed");
   ModelBuilder<Scalar> builder;
   builder.addLink(world);
   for (const auto& l : model.linkDescriptions()) builder.addLink(l);

@@ -16,6 +16,7 @@
 #include <cassert>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 #include <type_traits>
 
 #include <Eigen/Cholesky>
@@ -61,7 +62,8 @@ class CouplingCore {
     assert(computed_ && "coupling policy: compute() must run before rank(), info(), scaling(), lostCombinations(), "
                         "reconstructedMatrix() or solve()");
   }
-  /// Sizes the shared storage (set-up; allocates unless MaxRows is fixed).
+  /// Sizes the shared storage (set-up; allocates unless MaxRows is fixed). Throws std::invalid_argument
+  /// for m < 0 or m > MaxRows (HybridDynamics checks both before, with a ModelError).
   void resizeBase(int m);
   /// Starts a new matrix L = 0.
   void setZeroBase() {
@@ -72,6 +74,8 @@ class CouplingCore {
   }
   /// diag(L) += σ w² on the rows [begin, begin + w.size()).
   void addToDiagonal(const TermVector& w, const Scalar& sigma, int begin) {
+    // Every rankUpdate starts here; the loops below index raw pointers, past Eigen's own checks.
+    assert(begin >= 0 && begin + w.size() <= m_ && "coupling policy: rankUpdate's rows lie outside [0, m)");
     noteDerivatives(sigma);
     matchDerivativeSizes(diag_, like_);
     addScaledSquares(diag_.data() + begin, w.data(), w.size(), sigma);
@@ -173,6 +177,7 @@ class CouplingPolicyBase : public detail::CouplingCore<ScalarT, MaxRowsT> {
   /// is lost, else the projected solve. Never allocates.
   void solve(const Vector& r, Vector& nu) {
     this->assertComputed("solve");
+    assert(r.size() == this->m_ && "coupling policy: solve's r must have m entries");
     if (this->thresholds_.damped) {
       prepareDense();
       this->dampedSolve(r, nu);
@@ -198,6 +203,9 @@ class CouplingPolicyBase : public detail::CouplingCore<ScalarT, MaxRowsT> {
 
 template <typename Scalar, int MaxRows>
 void detail::CouplingCore<Scalar, MaxRows>::resizeBase(int m) {
+  if (m < 0 || (MaxRows != Eigen::Dynamic && m > MaxRows))
+    throw std::invalid_argument("coupling policy: resize(" + std::to_string(m) + "): the row count must be in [0, " +
+                                (MaxRows == Eigen::Dynamic ? std::string("any") : std::to_string(MaxRows)) + "]");
   m_ = m;
   diag_.setZero(m);
   scale_.setOnes(m);
@@ -205,11 +213,12 @@ void detail::CouplingCore<Scalar, MaxRows>::resizeBase(int m) {
   dense_.setZero(m, m);
   projected_.setZero(m, m);
   // Sizes the LDLT's storage by factoring the identity once: LDLT(m) would leave its stored norm
-  // uninitialised, and copying that into ldlt_ reads an indeterminate value.
-  ldlt_.compute(Matrix::Identity(m, m));
+  // uninitialised, and copying that into ldlt_ reads an indeterminate value. (Not for m = 0: Eigen's
+  // SVD asserts on an empty matrix, and nothing reads either then.)
+  if (m > 0) ldlt_.compute(Matrix::Identity(m, m));
   // Sized by decomposing the identity once, like ldlt_ (assigning a JacobiSVD(m, m, options) copies
   // members it leaves uninitialised: gcc warns for fixed maximum sizes).
-  scaled_svd_.compute(Matrix::Identity(m, m), Eigen::ComputeFullV);
+  if (m > 0) scaled_svd_.compute(Matrix::Identity(m, m), Eigen::ComputeFullV);
   rhs_.setZero(m);
   col_.setZero(m);
   work_.setZero(m);

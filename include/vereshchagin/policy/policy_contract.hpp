@@ -6,12 +6,17 @@
 //   using Scalar = …;  static constexpr int MaxRows;   (Eigen::Dynamic or the largest row count)
 //   using Vector = Eigen::Matrix<Scalar, Dynamic, 1, 0, MaxRows, 1>;       ν, r, scaling
 //   using Matrix = Eigen::Matrix<Scalar, Dynamic, Dynamic, 0, MaxRows, MaxRows>;
-//   void resize(int m);                      set-up: storage for m rows (may allocate)
+//   void resize(int m);                      set-up: storage for m rows (may allocate; throws
+//                                            std::invalid_argument for m < 0 or m > MaxRows)
 //   void setZero();                          start a new matrix: L = 0
 //   void rankUpdate(const Eigen::Ref<const VectorX<Scalar>>& w, Scalar sigma, int begin);
-//                                            L += σ w wᵀ on the rows [begin, begin + w.size())
+//                                            L += σ w wᵀ on the rows [begin, begin + w.size()), which
+//                                            must lie in [0, m) (asserted). σ > 0 and a finite w keep L
+//                                            positive semidefinite; with anything else the factor is
+//                                            unspecified (the solver passes 1/D first and reports a
+//                                            D ≤ 0 as IndefiniteMassMatrix, discarding it)
 //   void compute();                          factor L, decide rank and status (unit-scaled, relative)
-//   void solve(const Vector& r, Vector& nu); ν = (P L P)⁺ r (see coupling_policy_base.hpp)
+//   void solve(const Vector& r, Vector& nu); ν = (P L P)⁺ r (see coupling_policy_base.hpp); r has m entries
 //   int rank() const;  CouplingStatus info() const;
 //   lostCombinations() const;                orthonormal basis of the lost combinations (m × (m − rank))
 //   const Vector& scaling() const;           the unit scaling S

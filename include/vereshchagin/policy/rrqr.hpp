@@ -28,7 +28,7 @@ class Rrqr : public CouplingPolicyBase<Rrqr<ScalarT, MaxRowsT>, ScalarT, MaxRows
     this->resizeBase(m);
     scaled_.setZero(m, m);
     q_.setZero(m, m);
-    qr_.compute(Matrix::Identity(m, m));  // sizes it (a copied QR(m, m) carries uninitialised members)
+    if (m > 0) qr_.compute(Matrix::Identity(m, m));  // sizes it (a copied QR(m, m) carries uninitialised members)
     pivots_.setZero(m);
     workspace_.setZero(m);
     tmp_.setZero(m);

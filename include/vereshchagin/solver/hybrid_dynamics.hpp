@@ -114,8 +114,10 @@ class HybridDynamics {
   /// (see internalToUserColumn), and its own factors.
   const Policy& policy() const { return policy_; }
   Policy& policy() { return policy_; }
-  /// The user's row index of internal column c (columns are sorted by body internally).
-  int internalToUserColumn(int c) const { return column_user_[c]; }
+  /// The user's row index of internal column c (columns are sorted by body internally). This and the
+  /// index accessors below throw std::out_of_range for a column outside [0, m) or a body outside
+  /// [0, dof) (diagnostics: not for the real-time loop).
+  int internalToUserColumn(int c) const { return column_user_[requireColumn(c, "internalToUserColumn")]; }
   /// L in the user's row order (allocates: for diagnostics and tests). Throws std::logic_error
   /// unless solved().
   MatrixX<Scalar> couplingMatrix() const;
@@ -124,14 +126,26 @@ class HybridDynamics {
   const MatrixX<Scalar>& couplingTerms() const { return w_; }
   const VectorX<Scalar>& jointArticulatedInertias() const { return ws_.d; }
   /// Bodies [i, subtreeBodyEnd(i)) form the subtree of body i (model order is depth-first).
-  BodyIndex subtreeBodyEnd(BodyIndex body) const { return subtree_end_[body]; }
+  BodyIndex subtreeBodyEnd(BodyIndex body) const { return subtree_end_[requireBody(body, "subtreeBodyEnd")]; }
   /// The constraint set of internal column c.
-  int setOfInternalColumn(int c) const { return set_of_column_[c]; }
+  int setOfInternalColumn(int c) const { return set_of_column_[requireColumn(c, "setOfInternalColumn")]; }
   /// The columns [begin, end) of the constraints in the subtree of body i (internal order).
-  int subtreeColumnBegin(BodyIndex body) const { return col_begin_[body]; }
-  int subtreeColumnEnd(BodyIndex body) const { return col_end_[body]; }
+  int subtreeColumnBegin(BodyIndex body) const { return col_begin_[requireBody(body, "subtreeColumnBegin")]; }
+  int subtreeColumnEnd(BodyIndex body) const { return col_end_[requireBody(body, "subtreeColumnEnd")]; }
 
  private:
+  int requireColumn(int c, const char* function) const {
+    if (c < 0 || c >= m_)
+      throw std::out_of_range(std::string("HybridDynamics::") + function + ": column " + std::to_string(c) +
+                              " out of range (the solver has " + std::to_string(m_) + " rows)");
+    return c;
+  }
+  int requireBody(BodyIndex body, const char* function) const {
+    if (!body.isValid() || body >= model_.dof())
+      throw std::out_of_range(std::string("HybridDynamics::") + function + ": body " + std::to_string(body.value()) +
+                              " out of range (the model has " + std::to_string(model_.dof()) + " bodies)");
+    return body.value();
+  }
   static int checkedRowCount(int rows);
   Status validate(const ConstVectorRef<Scalar>& q, const ConstVectorRef<Scalar>& qd, const ConstVectorRef<Scalar>& tau,
                   const Vector3<Scalar>& gravity, const LinkWrenches<Scalar>& wrenches,
@@ -288,6 +302,8 @@ Status HybridDynamics<Scalar, Policy>::validate(const ConstVectorRef<Scalar>& q,
     m += rows;
   }
   if (m != m_) return Status::failure(InputError::ConstraintRowCount, -1, -1, m_, m);
+  // policy() hands out the policy itself, resize() included: a policy of other rows would be read past.
+  if (policy_.rows() != m_) return Status::failure(InputError::PolicySize, -1, -1, m_, policy_.rows());
   if constexpr (!std::is_arithmetic<Scalar>::value) {  // the constraints' derivative count: q's and the model's
     detail::DerivativeCounts<Scalar> counts(model_);
     counts.add(q);
