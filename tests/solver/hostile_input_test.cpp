@@ -199,13 +199,19 @@ TEST_P(HostileInputTest, AnOverflowingCouplingMatrixIsReportedNotTakenForASingul
   EXPECT_TRUE(test::isOk(solver->compute(q, zero, zero, test::standardGravity(), {}, {set})));
 }
 
-TEST(HostileInput, AccessorsRefuseWhatNoSolutionBacks) {
-  const Model<double> arm = twoLinkArm(0.3);
-  HybridDynamics<double, Svd<double>> solver(arm, 1);
+/// One row on twoLinkArm's l2: its acceleration along the root's x axis is 0.
+AccelerationConstraint<double> xRowAtTheTip(const Model<double>& arm) {
   AccelerationConstraint<double> set;
   set.link = arm.linkIndex("l2");
   set.directions = Vector6<double>(1, 0, 0, 0, 0, 0);
   set.acceleration_energy = Eigen::VectorXd::Zero(1);
+  return set;
+}
+
+TEST(HostileInput, AccessorsRefuseWhatNoSolutionBacks) {
+  const Model<double> arm = twoLinkArm(0.3);
+  HybridDynamics<double, Svd<double>> solver(arm, 1);
+  const AccelerationConstraint<double> set = xRowAtTheTip(arm);
   const AccelerationConstraints<double> task{set};
   // Before any compute: no factor to reconstruct, no set to read (constraintWrench read past the end).
   EXPECT_FALSE(solver.solved());
@@ -371,10 +377,7 @@ TEST(HostileInput, RootJointsThatRepeatAMotionOrAreNoneOfTheEnumAreRefused) {
 TEST(HostileInput, APolicyResizedThroughTheSolverIsReportedNotReadPastItsEnd) {
   const Model<double> arm = twoLinkArm(0.3);
   HybridDynamics<double, Svd<double>> solver(arm, 1);
-  AccelerationConstraint<double> set;
-  set.link = arm.linkIndex("l2");
-  set.directions = Vector6<double>(1, 0, 0, 0, 0, 0);
-  set.acceleration_energy = Eigen::VectorXd::Zero(1);
+  const AccelerationConstraint<double> set = xRowAtTheTip(arm);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(2), q = Eigen::VectorXd::Constant(2, 0.4);
   for (const int rows : {0, 3}) {  // (0 wrote past its end: AddressSanitizer)
     solver.policy().resize(rows);
