@@ -72,7 +72,7 @@ Model<Scalar> withRootJoint(const Model<Scalar>& model, RootJoint root, const Bu
   // A free-flyer on a massless root that carries a single movable joint: the base can undo that
   // joint's motion and leave every link with mass where it was (robots/kuka_lwr_kdl.urdf, whose link_0
   // has no inertial). Other singular arrangements (two coaxial joints on the root, a planar base over
-  // a joint about z) depend on the axes: aba's check of D reports them (IndefiniteMassMatrix).
+  // a joint about z) depend on the axes and are not detected (docs/model.md, "The root joint").
   const JointDescription<Scalar>* only_root_joint = nullptr;
   int root_joint_count = 0;
   for (const auto& j : model.jointDescriptions())
