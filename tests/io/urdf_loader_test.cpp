@@ -436,6 +436,7 @@ TEST(urdf_malformed, EveryFileProducesItsSpecificError) {
       {"bad_inertia_rotated.urdf", {"link 'link_1'", "triangle inequality"}},
       {"indefinite_inertia.urdf", {"link 'link_1'", "not positive definite"}},
       {"zero_axis.urdf", {"joint 'joint_1'", "axis is zero"}},
+      {"inverted_limits.urdf", {"joint 'joint_1'", "the lower limit is above the upper one"}},
       {"nan_value.urdf", {"URDF parse error", "[nan]", "joint [joint_1]"}},
       {"inf_value.urdf", {"mass [inf]", "Link [link_1]"}},
       {"two_roots.urdf", {"URDF parse error", "[base_link]", "[stray_link]"}},
