@@ -265,8 +265,7 @@ SolveResult solveTask(const Task& task, const Model<double>& full, const SolveOp
   } catch (const std::bad_alloc&) {
     // The solver holds m × m matrices: a task of 10⁵ rows needs more memory than there is.
     failInput(task.source, "constraints",
-              std::to_string(constraintRowCount(p.constraints)) + " rows in total: not enough memory for the solver (its coupling "
-              "matrices are m x m)");
+              format("%.0f rows in total: not enough memory for the solver (its coupling matrices are m x m)", rows));
   }
   return r;
 }

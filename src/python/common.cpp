@@ -38,9 +38,13 @@ std::string shapeText(const py::array& a) {
 
 }  // namespace
 
-bool isIndex(py::handle obj) {
+py::object asIndex(py::handle obj) {
   // bool is an int in Python, but True is no link; numpy's bool is none (and has no __index__ in newer numpy).
-  return PyLong_Check(obj.ptr()) ? !PyBool_Check(obj.ptr()) : PyIndex_Check(obj.ptr()) && !isBoolean(obj);
+  const bool index = PyLong_Check(obj.ptr()) ? !PyBool_Check(obj.ptr()) : PyIndex_Check(obj.ptr()) && !isBoolean(obj);
+  if (!index) return py::object();
+  py::object integer = py::reinterpret_steal<py::object>(PyNumber_Index(obj.ptr()));
+  if (!integer) throw py::error_already_set();
+  return integer;
 }
 
 LinkIndex resolveLink(const PyModel& m, py::handle link, const std::string& field) {
@@ -51,9 +55,7 @@ LinkIndex resolveLink(const PyModel& m, py::handle link, const std::string& fiel
       throwKey(field + ": link '" + name + "' is not part of " + m.description);
     throwKey(field + ": unknown link '" + name + "' (not in " + m.source + ")");
   }
-  if (isIndex(link)) {
-    const py::object integer = py::reinterpret_steal<py::object>(PyNumber_Index(link.ptr()));
-    if (!integer) throw py::error_already_set();
+  if (const py::object integer = asIndex(link)) {
     int overflow = 0;  // an index beyond long long (2**70) is out of range too, not a failed cast
     const long long index = PyLong_AsLongLongAndOverflow(integer.ptr(), &overflow);
     if (overflow != 0 || index < 0 || index >= m.model.linkCount())

@@ -59,8 +59,9 @@ struct PyModel {
 };
 using ModelPtr = std::shared_ptr<PyModel>;
 
-/// An int, or another integer with __index__ (numpy's int64), but not True/False or numpy's bool.
-bool isIndex(py::handle obj);
+/// obj as a Python int when it is an index: an int, or another integer with __index__ (numpy's int64),
+/// but not True/False or numpy's bool. A null object otherwise.
+py::object asIndex(py::handle obj);
 /// A link given as a name or an index; KeyError "<field>: unknown link 'x' (not in <source>)".
 LinkIndex resolveLink(const PyModel& m, py::handle link, const std::string& field);
 ReferenceFrame frameFromName(const std::string& name, const std::string& field);

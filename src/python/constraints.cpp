@@ -12,11 +12,7 @@ namespace {
 /// The link as kept: a name, or an index as a Python int (numpy's int64 included).
 py::object linkArg(py::object link) {
   if (py::isinstance<py::str>(link)) return link;
-  if (isIndex(link)) {
-    py::object index = py::reinterpret_steal<py::object>(PyNumber_Index(link.ptr()));
-    if (!index) throw py::error_already_set();
-    return index;
-  }
+  if (py::object index = asIndex(link)) return index;
   throw py::type_error("link: expected a link name (str) or index (int), got " + std::string(Py_TYPE(link.ptr())->tp_name));
 }
 

@@ -264,10 +264,7 @@ TEST(HostileInput, FramesAndKindsOutsideTheEnumsAreRefused) {
   EXPECT_TRUE(test::failedWith(linkJacobianDotTimesQd(arm, ws, arm.linkIndex("l2"), static_cast<ReferenceFrame>(3), jdot_qd),
                                InputError::UnknownFrame));
   HybridDynamics<double, LdltRankOne<double>> solver(arm, 1);
-  AccelerationConstraint<double> set;
-  set.link = arm.linkIndex("l2");
-  set.directions = Vector6<double>(1, 0, 0, 0, 0, 0);
-  set.acceleration_energy = Eigen::VectorXd::Zero(1);
+  const AccelerationConstraint<double> set = xRowAtTheTip(arm);
   AccelerationConstraint<double> bad_kind = set, bad_frame = set;
   bad_kind.kind = static_cast<AccelerationKind>(7);
   bad_frame.frame = static_cast<ReferenceFrame>(-1);
@@ -403,8 +400,7 @@ TEST(HostileInput, APolicyResizedThroughTheSolverIsReportedNotReadPastItsEnd) {
     EXPECT_THROW((void)solver.subtreeColumnEnd(b), std::out_of_range) << b.value();
   }
   // Used directly, a policy refuses a row count it cannot hold (LdltRankOne<double, 6> wrote past its
-  // fixed storage with NDEBUG).
-  // Zero rows are fine (Eigen's SVD asserted on the empty identity it was sized with).
+  // fixed storage with NDEBUG), and takes zero rows (Eigen's SVD asserted on the empty identity).
   LdltRankOne<double, 6> fixed;
   EXPECT_THROW(fixed.resize(7), std::invalid_argument);
   EXPECT_NO_THROW(fixed.resize(6));

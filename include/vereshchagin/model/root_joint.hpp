@@ -57,29 +57,26 @@ Model<Scalar> withRootJoint(const Model<Scalar>& model, RootJoint root, const Bu
   Scalar root_mass(0);
   for (LinkIndex l(0); l < model.linkCount(); ++l)
     if (model.bodyOfLink(l) == kRootBody) root_mass += model.linkDescriptions()[l].inertia.mass();
+  // The movable joints that hang from the root: with a massless root, a free-flyer on top of a single
+  // one (robots/kuka_lwr_kdl.urdf, whose link_0 has no inertial) can undo its motion and leave every
+  // link with mass where it was. Other singular arrangements (two coaxial joints on the root, a planar
+  // base over a joint about z) depend on the axes and are not detected (docs/model.md, "The root joint").
+  const JointDescription<Scalar>* only_root_joint = nullptr;
+  int root_joint_count = 0;
   for (const auto& j : model.jointDescriptions()) {
     if (j.name == joint)
       throw ModelError(std::string("a ") + rootJointName(root) + " root joint is named '" + joint +
                        "', but the model already has a joint of that name");
+    if (!isMovable(j.type) || model.bodyOfLink(model.linkIndex(j.parent)) != kRootBody) continue;
+    only_root_joint = &j;
+    ++root_joint_count;
     // Two bases in a row, with nothing of mass between them, repeat degrees of freedom: the mass
     // matrix would be singular at every q.
-    if ((j.type == JointType::Floating || j.type == JointType::Planar) && root_mass == Scalar(0) &&
-        model.bodyOfLink(model.linkIndex(j.parent)) == kRootBody)
+    if ((j.type == JointType::Floating || j.type == JointType::Planar) && root_mass == Scalar(0))
       throw ModelError(std::string("a ") + rootJointName(root) + " root joint would repeat the degrees of freedom of joint '" +
                        j.name + "', a " + jointTypeName(j.type) + " joint below the massless root link '" + j.parent +
                        "'; the model already has a moving base");
   }
-  // A free-flyer on a massless root that carries a single movable joint: the base can undo that
-  // joint's motion and leave every link with mass where it was (robots/kuka_lwr_kdl.urdf, whose link_0
-  // has no inertial). Other singular arrangements (two coaxial joints on the root, a planar base over
-  // a joint about z) depend on the axes and are not detected (docs/model.md, "The root joint").
-  const JointDescription<Scalar>* only_root_joint = nullptr;
-  int root_joint_count = 0;
-  for (const auto& j : model.jointDescriptions())
-    if (isMovable(j.type) && model.bodyOfLink(model.linkIndex(j.parent)) == kRootBody) {
-      only_root_joint = &j;
-      ++root_joint_count;
-    }
   if (root == RootJoint::FreeFlyer && root_mass == Scalar(0) && root_joint_count == 1)
     throw ModelError(std::string("a floating root joint would repeat the motion of joint '") + only_root_joint->name +
                      "', the only movable joint of the massless root link '" + model.rootLinkName() +
